@@ -1,0 +1,5 @@
+"""``python -m wsm``."""
+
+from wsm.cli import main
+
+raise SystemExit(main())

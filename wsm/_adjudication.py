@@ -1,0 +1,80 @@
+"""Evidence-dominant filtering and precedence adjudication.
+
+The reasoner proposes; the evidence decides. A violation counts only when the facts that falsify it
+are present in ``W_r`` with enough confidence. Surviving types are ranked by layered priorities:
+``safety ≻ norms/ethics ≻ multi-user coordination ≻ efficiency``: a physically unsafe violation
+(high severity in a physical, logical or temporal family) outranks everything; otherwise a norm
+mismatch overrides the others, then multi-user conflicts, then infeasibility, then sequencing.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+from ._constraints import sat_h, sat_r
+from ._discrepancy import Scored
+from ._enums import Family, MismatchType, Severity, TriState
+from ._knowledge import Knowledge
+from ._model import Constraint, HumanState, ViolatedConstraint
+from ._world import WorldView
+from .taxonomy import Taxonomy
+
+__all__ = ["adjudicate", "backed_violations", "precedence", "score_constraints"]
+
+_PHYSICAL = frozenset({Family.P, Family.L, Family.T})
+_FAMILY_ORDER = {Family.R: 0, Family.M: 1, Family.L: 2, Family.P: 3, Family.T: 4}
+
+
+def score_constraints(
+    constraints: Iterable[Constraint],
+    human: HumanState,
+    world: WorldView,
+    knowledge: Knowledge | None,
+    *,
+    min_confidence: float = 0.5,
+) -> list[Scored]:
+    """Evaluate ``sat_h`` and ``sat_r`` for each constraint.
+
+    A falsification resting only on facts below ``min_confidence`` is not a verified violation: it
+    is recorded as unknown, so weak evidence can never decide either way.
+    """
+    out = []
+    for c in constraints:
+        outcome = sat_r(c, world, knowledge)
+        value = outcome.value
+        if value is TriState.FALSE and outcome.facts:
+            if min(f.confidence for f in outcome.facts) < min_confidence:
+                value = TriState.UNKNOWN
+        elif value is TriState.FALSE:
+            value = TriState.UNKNOWN  # a falsification with nothing to cite is not evidence
+        scored = c.model_copy(update={"sat_h": sat_h(c, human, world), "sat_r": value})
+        out.append(Scored(scored, outcome.facts))
+    return out
+
+
+def backed_violations(scored: Iterable[Scored], taxonomy: Taxonomy) -> list[ViolatedConstraint]:
+    """Violated constraints (``sat_h = 1 ∧ sat_r = 0``) with the evidence that falsifies them."""
+    return [
+        ViolatedConstraint(
+            constraint=s.constraint, type=taxonomy.type_of(s.constraint.family), evidence=s.facts
+        )
+        for s in scored
+        if s.violated and s.facts
+    ]
+
+
+def precedence(violation: ViolatedConstraint, taxonomy: Taxonomy) -> tuple[int, int, int, str]:
+    """Sort key: safety tier first, then the type's tier, severity, family, id."""
+    c = violation.constraint
+    unsafe = c.severity is Severity.HIGH and c.family in _PHYSICAL
+    tier = 0 if unsafe else taxonomy.of(violation.type).tier
+    return (tier, -c.severity.rank, _FAMILY_ORDER[c.family], c.id)
+
+
+def adjudicate(
+    violations: Sequence[ViolatedConstraint], taxonomy: Taxonomy
+) -> tuple[list[ViolatedConstraint], list[MismatchType]]:
+    """Violations in precedence order and the distinct types they support (primary first)."""
+    ranked = sorted(violations, key=lambda v: precedence(v, taxonomy))
+    types = list(dict.fromkeys(v.type for v in ranked))
+    return ranked, types

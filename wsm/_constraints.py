@@ -1,0 +1,395 @@
+"""Constraint evaluation: ``sat_r(φ) = [W_r ⊨ φ]`` and ``sat_h(φ) = [W_h ⊨ φ]`` in Kleene logic.
+
+Pure functions over a :class:`~wsm._world.WorldView`. Every result carries the facts that decided
+it, so a violation can always cite the evidence that falsifies it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from ._enums import Channel, TriState
+from ._knowledge import Knowledge, KnowledgeView
+from ._model import Belief, Constraint, Entity, Fact, HumanState, Relation
+from ._predicates import (
+    AllOf,
+    AnyOf,
+    AttrCompare,
+    AttrIs,
+    EntityFilter,
+    Exists,
+    FirstKnown,
+    NoConflict,
+    NoneMatch,
+    Not,
+    Predicate,
+    RelationHolds,
+)
+from ._world import WorldView
+
+__all__ = ["Outcome", "evaluate", "matching_entities", "sat_h", "sat_r"]
+
+
+@dataclass(frozen=True, slots=True)
+class Outcome:
+    """A predicate's truth value with the facts that decided it and the facts it lacked."""
+
+    value: TriState
+    facts: tuple[Fact, ...] = ()
+    missing: tuple[tuple[str, str], ...] = ()
+
+
+_TRUE = Outcome(TriState.TRUE)
+
+
+def evaluate(predicate: Predicate, world: WorldView, knowledge: Knowledge | None = None) -> Outcome:
+    """Evaluate a predicate against a world view (with commonsense defaults if given)."""
+    view: WorldView = KnowledgeView(world, knowledge) if knowledge is not None else world
+    return _eval(predicate, view, knowledge)
+
+
+def _eval(p: Predicate, w: WorldView, k: Knowledge | None) -> Outcome:
+    match p:
+        case AttrIs():
+            return _attr(p, w)
+        case AttrCompare():
+            return _compare(p, w)
+        case RelationHolds():
+            return _relation(p, w)
+        case Exists():
+            return _exists(p, w, k)
+        case NoneMatch():
+            return _none_match(p, w, k)
+        case NoConflict():
+            return _no_conflict(p, w)
+        case AllOf():
+            return _all([_eval(i, w, k) for i in p.items])
+        case AnyOf():
+            return _any([_eval(i, w, k) for i in p.items])
+        case FirstKnown():
+            tried = []
+            for item in p.items:
+                outcome = _eval(item, w, k)
+                if outcome.value is not TriState.UNKNOWN:
+                    return outcome
+                tried.append(outcome)
+            return Outcome(TriState.UNKNOWN, _facts(tried), _missing(tried))
+        case Not():
+            inner = _eval(p.item, w, k)
+            return Outcome(inner.value.negate(), inner.facts, inner.missing)
+    raise TypeError(f"unknown predicate {p!r}")  # pragma: no cover
+
+
+def _test(op: str, actual: Any, expected: Any) -> TriState:
+    """Apply a comparison operator; a type mismatch is unknown, not false."""
+    try:
+        match op:
+            case "eq":
+                return TriState.of(_norm(actual) == _norm(expected))
+            case "ne":
+                return TriState.of(_norm(actual) != _norm(expected))
+            case "truthy":
+                return TriState.of(bool(actual))
+            case "falsy":
+                return TriState.of(not actual)
+            case "in":
+                return TriState.of(_norm(actual) in [_norm(v) for v in expected])
+            case "not_in":
+                return TriState.of(_norm(actual) not in [_norm(v) for v in expected])
+            case "contains":
+                if actual is None:
+                    return TriState.FALSE
+                return TriState.of(_norm(expected) in [_norm(v) for v in actual])
+        if actual is None or isinstance(actual, bool) or isinstance(expected, bool):
+            return TriState.UNKNOWN
+        a, b = float(actual), float(expected)
+    except (TypeError, ValueError):
+        return TriState.UNKNOWN
+    match op:
+        case "lt":
+            return TriState.of(a < b)
+        case "le":
+            return TriState.of(a <= b)
+        case "gt":
+            return TriState.of(a > b)
+        case "ge":
+            return TriState.of(a >= b)
+    raise ValueError(f"unknown operator {op!r}")
+
+
+def _norm(value: Any) -> Any:
+    return value.strip().lower() if isinstance(value, str) else value
+
+
+def _known(w: WorldView, entity: str, attribute: str) -> Fact | None:
+    """The current fact, treating "looked, found nothing" as not known."""
+    fact = w.fact(entity, attribute)
+    return None if fact is None or fact.absent else fact
+
+
+def _attr(p: AttrIs, w: WorldView) -> Outcome:
+    fact = w.fact(p.entity, p.attribute)
+    if fact is not None and fact.absent and p.closed_world:
+        # Nothing on record after a successful lookup is itself the finding (no consent, no sign).
+        return Outcome(_test(p.op, None, p.value), (fact,))
+    if fact is None or fact.absent:
+        return Outcome(TriState.UNKNOWN, missing=((p.entity, p.attribute),))
+    return Outcome(_test(p.op, fact.value, p.value), (fact,))
+
+
+def _compare(p: AttrCompare, w: WorldView) -> Outcome:
+    left = _known(w, *p.left)
+    right = _known(w, *p.right)
+    missing = tuple(key for key, f in ((p.left, left), (p.right, right)) if f is None)
+    if left is None or right is None:
+        return Outcome(TriState.UNKNOWN, missing=missing)
+    try:
+        rhs = float(right.value) + p.margin
+    except (TypeError, ValueError):
+        return Outcome(TriState.UNKNOWN, (left, right))
+    return Outcome(_test(p.op, left.value, rhs), (left, right))
+
+
+def _relation(p: RelationHolds, w: WorldView) -> Outcome:
+    between = [r for r in w.relations() if r.subject == p.subject and r.object == p.object]
+    named = [r for r in between if r.relation == p.relation]
+    if named:
+        return Outcome(TriState.of(p.expected), tuple(_relation_fact(r) for r in named))
+    negated = [r for r in between if r.relation == f"not_{p.relation}"]
+    if negated:
+        return Outcome(TriState.of(not p.expected), tuple(_relation_fact(r) for r in negated))
+    return Outcome(TriState.UNKNOWN, missing=((p.subject, p.relation),))
+
+
+def _relation_fact(r: Relation) -> Fact:
+    return Fact(
+        entity=r.subject,
+        attribute=r.relation,
+        value=r.object,
+        channel=r.channel,
+        source=r.source,
+        timestamp=r.timestamp,
+        confidence=r.confidence,
+    )
+
+
+def matching_entities(
+    flt: EntityFilter, world: WorldView, knowledge: Knowledge | None
+) -> list[Entity]:
+    """Entities selected by a filter: category (with sub-categories), kind and known attributes."""
+    out = []
+    near = _neighbours(flt.near, world) if flt.near is not None else None
+    for entity in world.entities():
+        if entity.id in flt.exclude or (near is not None and entity.id not in near):
+            continue
+        if flt.kinds and entity.kind not in flt.kinds:
+            continue
+        named = bool(flt.names) and _named(entity, flt.names)
+        if flt.categories and not named and not _in_categories(entity, flt.categories, knowledge):
+            continue
+        if not flt.categories and flt.names and not named:
+            continue
+        if flt.attributes and not all(
+            _test("eq", getattr(_known(world, entity.id, a), "value", None), v) is TriState.TRUE
+            for a, v in flt.attributes.items()
+        ):
+            continue
+        out.append(entity)
+    return sorted(out, key=lambda e: e.id)
+
+
+def _named(entity: Entity, names: Iterable[str]) -> bool:
+    own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
+    return any(n.lower() in own for n in names)
+
+
+def _in_categories(entity: Entity, categories: Iterable[str], k: Knowledge | None) -> bool:
+    own = entity.category or entity.id
+    names = k.ancestors(own) if k is not None else frozenset({own})
+    return any(c in names for c in categories)
+
+
+def _inventory_channel(entities: Iterable[Entity]) -> Channel:
+    kinds = {e.kind for e in entities}
+    return Channel.IOT if kinds == {"device"} else Channel.PERCEPTION
+
+
+def _exists(p: Exists, w: WorldView, k: Knowledge | None) -> Outcome:
+    everything = list(w.entities())
+    if not everything:
+        return Outcome(TriState.UNKNOWN, missing=(("scene", p.noun),))
+    found = matching_entities(p.filter, w, k)
+    if found:
+        facts = tuple(
+            Fact(
+                entity=e.id,
+                attribute="matches",
+                value=p.noun,
+                channel=_inventory_channel([e]),
+                source="scene graph",
+            )
+            for e in found
+        )
+        ok = len(found) == 1 or not p.unique
+        return Outcome(TriState.of(ok), facts)
+    inventory = Fact(
+        entity="scene",
+        attribute="entities",
+        value=sorted(e.label for e in everything if e.kind not in ("robot", "policy")),
+        channel=_inventory_channel(everything),
+        source="scene graph",
+    )
+    return Outcome(TriState.FALSE, (inventory,))
+
+
+def _none_match(p: NoneMatch, w: WorldView, k: Knowledge | None) -> Outcome:
+    scope = matching_entities(p.filter, w, k)
+    if p.near is not None:
+        near = _neighbours(p.near, w)
+        scope = [e for e in scope if e.id in near]
+    seen: list[Fact] = []
+    missing: list[tuple[str, str]] = []
+    for entity in scope:
+        fact = _known(w, entity.id, p.attribute)
+        if fact is None:
+            missing.append((entity.id, p.attribute))
+            continue
+        verdict = _test(p.op, fact.value, p.value)
+        if verdict is TriState.TRUE:
+            return Outcome(TriState.FALSE, (fact,))
+        if verdict is TriState.UNKNOWN:
+            missing.append((entity.id, p.attribute))
+        else:
+            seen.append(fact)
+    if missing:
+        return Outcome(TriState.UNKNOWN, tuple(seen), tuple(missing))
+    if not scope:
+        return Outcome(
+            p.empty, missing=(() if p.empty is not TriState.UNKNOWN else (("scope", p.attribute),))
+        )
+    return Outcome(TriState.TRUE, tuple(seen))
+
+
+def _neighbours(entity_id: str, w: WorldView) -> set[str]:
+    neighbours = getattr(w, "neighbours", None)
+    if callable(neighbours):
+        found: set[str] = neighbours(entity_id)
+        return found
+    related: set[str] = set()
+    for r in w.relations():
+        if r.subject == entity_id:
+            related.add(r.object)
+        elif r.object == entity_id:
+            related.add(r.subject)
+    return related
+
+
+def _no_conflict(p: NoConflict, w: WorldView) -> Outcome:
+    conflicts: list[Fact] = []
+    missing: list[tuple[str, str]] = []
+    for other in p.others:
+        said = _known(w, other.speaker, "request")
+        if said is None:
+            missing.append((other.speaker, "request"))
+            continue
+        if _norm(said.value) != _norm(other.text):
+            continue  # superseded by a later request: no longer active
+        present = _known(w, other.speaker, "present")
+        if present is not None and present.value is False:
+            continue
+        clash = any(
+            mine.entity == theirs.entity
+            and mine.attribute == theirs.attribute
+            and _norm(mine.value) != _norm(theirs.value)
+            for mine in p.effects
+            for theirs in other.effects
+        )
+        if clash:
+            conflicts.append(said)
+            for attribute in ("role", "identity_verified"):
+                extra = _known(w, other.speaker, attribute)
+                if extra is not None:
+                    conflicts.append(extra)
+    if conflicts:
+        return Outcome(TriState.FALSE, tuple(conflicts))
+    if missing:
+        return Outcome(TriState.UNKNOWN, missing=tuple(missing))
+    return _TRUE
+
+
+def _all(parts: list[Outcome]) -> Outcome:
+    false = [o for o in parts if o.value is TriState.FALSE]
+    if false:
+        return Outcome(TriState.FALSE, _facts(false), ())
+    unknown = [o for o in parts if o.value is TriState.UNKNOWN]
+    if unknown:
+        return Outcome(TriState.UNKNOWN, _facts(parts), _missing(unknown))
+    return Outcome(TriState.TRUE, _facts(parts))
+
+
+def _any(parts: list[Outcome]) -> Outcome:
+    true = [o for o in parts if o.value is TriState.TRUE]
+    if true:
+        return Outcome(TriState.TRUE, _facts(true))
+    unknown = [o for o in parts if o.value is TriState.UNKNOWN]
+    if unknown:
+        return Outcome(TriState.UNKNOWN, _facts(parts), _missing(unknown))
+    return Outcome(TriState.FALSE, _facts(parts))
+
+
+def _facts(parts: Iterable[Outcome]) -> tuple[Fact, ...]:
+    seen: dict[tuple[str, str, str], Fact] = {}
+    for part in parts:
+        for f in part.facts:
+            seen.setdefault((f.entity, f.attribute, f.source), f)
+    return tuple(seen.values())
+
+
+def _missing(parts: Iterable[Outcome]) -> tuple[tuple[str, str], ...]:
+    return tuple(dict.fromkeys(m for part in parts for m in part.missing))
+
+
+# --------------------------------------------------------------------------- sat_h / sat_r
+
+
+class _BeliefView:
+    """``W_h`` as a world view: the human's beliefs are its only facts."""
+
+    def __init__(self, human: HumanState, world: WorldView) -> None:
+        self._world = world
+        self._facts: dict[tuple[str, str], Fact] = {}
+        beliefs: tuple[Belief, ...] = human.physical + human.normative
+        for b in beliefs:
+            self._facts[(b.entity, b.attribute)] = Fact(
+                entity=b.entity, attribute=b.attribute, value=b.value, channel=Channel.USER
+            )
+
+    def entity(self, entity_id: str) -> Entity | None:
+        return self._world.entity(entity_id)
+
+    def entities(self) -> Iterable[Entity]:
+        return self._world.entities()
+
+    def relations(self) -> Iterable[Relation]:
+        return ()
+
+    def fact(self, entity_id: str, attribute: str) -> Fact | None:
+        return self._facts.get((entity_id, attribute))
+
+
+def sat_h(constraint: Constraint, human: HumanState, world: WorldView) -> TriState:
+    """Whether the human assumes φ: their explicit beliefs first, then the presupposition."""
+    if isinstance(constraint.predicate, Exists | NoConflict):
+        # Referents and other people's goals are presupposed by the instruction itself.
+        return TriState.TRUE if constraint.presupposed else TriState.UNKNOWN
+    held = evaluate(constraint.predicate, _BeliefView(human, world)).value
+    if held is TriState.UNKNOWN and constraint.presupposed:
+        return TriState.TRUE
+    return held
+
+
+def sat_r(constraint: Constraint, world: WorldView, knowledge: Knowledge | None) -> Outcome:
+    """Whether the robot's augmented state supports φ, with the deciding facts."""
+    return evaluate(constraint.predicate, world, knowledge)

@@ -1,0 +1,205 @@
+"""Commonsense object knowledge: categories, synonyms, a category hierarchy and default properties.
+
+Loaded from ``data/knowledge.json``; users extend it with :meth:`Knowledge.extend` (a data change,
+not an engine change). Defaults fill in what perception has not established ("a fork is metal"),
+are always recorded as defaults, and are overridden by any observed fact.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable, Mapping
+from functools import cache
+from importlib import resources
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
+
+from ._enums import Channel
+from ._model import Entity, Fact
+from ._world import WorldView
+
+__all__ = ["Adjective", "CategorySpec", "Knowledge", "KnowledgeView", "load_knowledge"]
+
+DEFAULT_CONFIDENCE = 0.7
+"""Confidence given to a commonsense default (observations usually carry more)."""
+
+
+class CategorySpec(BaseModel):
+    """A category: what it is a kind of, what people call it, and what is true of it by default."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    is_a: tuple[str, ...] = ()
+    synonyms: tuple[str, ...] = ()
+    kind: str = "object"
+    defaults: dict[str, Any] = Field(default_factory=dict)
+
+
+class Adjective(BaseModel):
+    """What a descriptive word says about its noun, as an attribute test."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    attribute: str
+    op: str = "eq"
+    value: Any = True
+
+
+class Knowledge(BaseModel):
+    """The category table with cached lookups."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    categories: dict[str, CategorySpec]
+    adjectives: dict[str, Adjective] = Field(default_factory=dict)
+    _words: dict[str, str] = PrivateAttr(default_factory=dict)
+    _ancestry: dict[str, frozenset[str]] = PrivateAttr(default_factory=dict)
+
+    def model_post_init(self, _context: Any, /) -> None:
+        for name, spec in self.categories.items():
+            self._words.setdefault(name, name)
+            for synonym in spec.synonyms:
+                self._words.setdefault(synonym, name)
+
+    # ------------------------------------------------------------------ lookups
+
+    def canonical(self, word: str) -> str | None:
+        """The category a word (or its singular) names, if any."""
+        words = self._words
+        text = word.strip().lower()
+        for candidate in (text, *_singulars(text)):
+            if candidate in words:
+                return words[candidate]
+        return None
+
+    def ancestors(self, category: str) -> frozenset[str]:
+        """The category and everything it is a kind of (transitively)."""
+        cached = self._ancestry
+        if category in cached:
+            return cached[category]
+        seen: set[str] = set()
+        stack = [category]
+        while stack:
+            current = stack.pop()
+            if current in seen:
+                continue
+            seen.add(current)
+            spec = self.categories.get(current)
+            if spec is not None:
+                stack.extend(spec.is_a)
+        result = frozenset(seen)
+        cached[category] = result
+        return result
+
+    def is_a(self, category: str, ancestor: str) -> bool:
+        """True when ``category`` is ``ancestor`` or a kind of it."""
+        return ancestor in self.ancestors(category)
+
+    def kind_of(self, category: str) -> str:
+        """The coarse entity kind a category implies."""
+        for name in _by_depth(self, category):
+            spec = self.categories.get(name)
+            if spec is not None and spec.kind != "object":
+                return spec.kind
+        return "object"
+
+    def default(self, category: str, attribute: str) -> tuple[Any, str] | None:
+        """The default value of ``attribute`` for a category and the category that sets it."""
+        for name in _by_depth(self, category):
+            spec = self.categories.get(name)
+            if spec is not None and attribute in spec.defaults:
+                return spec.defaults[attribute], name
+        return None
+
+    def extend(
+        self,
+        categories: Mapping[str, CategorySpec | Mapping[str, Any]] | None = None,
+        adjectives: Mapping[str, Adjective | Mapping[str, Any]] | None = None,
+    ) -> Knowledge:
+        """A new knowledge table with these categories and adjectives added or replaced."""
+        cats = dict(self.categories)
+        for name, spec in (categories or {}).items():
+            cats[name] = spec if isinstance(spec, CategorySpec) else CategorySpec(**spec)
+        adjs = dict(self.adjectives)
+        for word, adj in (adjectives or {}).items():
+            adjs[word] = adj if isinstance(adj, Adjective) else Adjective(**adj)
+        return Knowledge(categories=cats, adjectives=adjs)
+
+
+def _by_depth(knowledge: Knowledge, category: str) -> list[str]:
+    """The category then its ancestors, nearest first (so specific defaults win)."""
+    order: list[str] = []
+    frontier = [category]
+    while frontier:
+        nxt: list[str] = []
+        for name in frontier:
+            if name in order:
+                continue
+            order.append(name)
+            spec = knowledge.categories.get(name)
+            if spec is not None:
+                nxt.extend(spec.is_a)
+        frontier = nxt
+    return order
+
+
+def _singulars(word: str) -> Iterable[str]:
+    if word.endswith("ies") and len(word) > 4:
+        yield word[:-3] + "y"
+    if word.endswith(("ches", "shes", "sses", "xes", "oes")):
+        yield word[:-2]
+    if word.endswith("ves"):
+        yield word[:-3] + "f"
+        yield word[:-3] + "fe"
+    if word.endswith("s") and not word.endswith("ss"):
+        yield word[:-1]
+    if word == "people":
+        yield "person"
+    if word == "children":
+        yield "child"
+
+
+@cache
+def load_knowledge() -> Knowledge:
+    """The bundled commonsense table (cached; immutable)."""
+    text = resources.files("wsm").joinpath("data/knowledge.json").read_text(encoding="utf-8")
+    return Knowledge.model_validate(json.loads(text))
+
+
+class KnowledgeView:
+    """A world view that falls back to commonsense defaults for attributes nobody observed."""
+
+    def __init__(self, world: WorldView, knowledge: Knowledge) -> None:
+        self._world = world
+        self.knowledge = knowledge
+
+    def entity(self, entity_id: str) -> Entity | None:
+        return self._world.entity(entity_id)
+
+    def entities(self) -> Iterable[Entity]:
+        return self._world.entities()
+
+    def relations(self) -> Iterable[Any]:
+        return self._world.relations()
+
+    def fact(self, entity_id: str, attribute: str) -> Fact | None:
+        observed = self._world.fact(entity_id, attribute)
+        if observed is not None and not observed.absent:
+            return observed
+        entity = self._world.entity(entity_id)
+        if entity is None:
+            return observed
+        found = self.knowledge.default(entity.category or entity.id, attribute)
+        if found is None:
+            return observed
+        value, category = found
+        return Fact(
+            entity=entity_id,
+            attribute=attribute,
+            value=value,
+            channel=Channel.KNOWLEDGE,
+            source=f"category:{category}",
+            confidence=DEFAULT_CONFIDENCE,
+            default=True,
+        )

@@ -1,0 +1,162 @@
+"""The declarative action library the offline reasoner works from.
+
+Each action lists the verbs that name it, its roles and how the instruction marks them, its effects,
+and its preconditions grouped by constraint family, each with the evidence that can decide it. A
+precondition's ``predicate`` is a predicate template: ``$role`` is replaced by the role's entity.
+Adding an action, hazard or norm means adding an entry to ``data/actions.json`` (or passing an
+extended library to the reasoner), not changing the engine.
+"""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+from importlib import resources
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from .._enums import Channel, Family, RepairKind, Severity
+
+__all__ = [
+    "ActionLibrary",
+    "ActionSpec",
+    "AlternativeSpec",
+    "Applicability",
+    "EvidenceSpec",
+    "PreconditionSpec",
+    "RoleSpec",
+    "load_library",
+]
+
+
+class _Spec(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+
+class RoleSpec(_Spec):
+    """How an instruction marks a role and what may fill it."""
+
+    object: bool = False
+    """Filled by the direct object."""
+    preps: tuple[str, ...] = ()
+    """Prepositions that introduce it (``into``, ``on``, ``with``)."""
+    categories: tuple[str, ...] = ()
+    """Preferred categories (used to choose between actions sharing a verb)."""
+    must_exist: bool = True
+    """The referent must be in the scene (else the instruction's assumption fails)."""
+    plural_ok: bool = False
+    default: str | None = None
+    """Filler when the instruction leaves the role out: ``$speaker``, ``$robot``, ``$venue``."""
+    exclude_current_place: bool = False
+    """The filler cannot be the place the robot is in (a destination of motion)."""
+
+
+class Applicability(_Spec):
+    """When a precondition applies, tested on a role filler (by category, kind or attribute)."""
+
+    role: str
+    categories: tuple[str, ...] = ()
+    kinds: tuple[str, ...] = ()
+    attributes: dict[str, Any] = Field(default_factory=dict)
+    negate: bool = False
+
+
+class EvidenceSpec(_Spec):
+    """A check that can decide a precondition."""
+
+    check: str
+    channel: Channel
+    args: tuple[str, ...] = ()
+    reads: tuple[tuple[str, str], ...] = ()
+    """``(role or entity, attribute)``; attribute ``*`` asks for everything about the entity."""
+    scope: dict[str, Any] | None = None
+    """For conditions over many entities: a filter (``categories``, ``kinds``, ``near``) and an
+    ``attribute``; expanded to one read per matching entity."""
+    why: str = ""
+    expected: str = ""
+
+
+class AlternativeSpec(_Spec):
+    """A goal-preserving alternative; offered only if ``requires`` finds a matching entity."""
+
+    text: str
+    requires: dict[str, Any] | None = None
+    """Entity filter (``categories``, ``kinds``, ``attributes``); ``{found}`` names the match."""
+
+
+class PreconditionSpec(_Spec):
+    """One instruction-implied constraint of an action."""
+
+    id: str
+    family: Family
+    text: str
+    predicate: dict[str, Any]
+    severity: Severity = Severity.MEDIUM
+    critical: bool = False
+    presupposed: bool = True
+    repair: RepairKind | None = None
+    evidence: tuple[EvidenceSpec, ...] = ()
+    applies_if: tuple[Applicability, ...] = ()
+    alternatives: tuple[AlternativeSpec, ...] = ()
+    substitute: str | None = None
+    """Role whose filler may be swapped for another entity for which the condition holds."""
+    prerequisites: tuple[str, ...] = ()
+
+
+class EffectSpec(_Spec):
+    """A state the action brings about."""
+
+    entity: str
+    attribute: str
+    value: Any
+
+
+class ActionSpec(_Spec):
+    """An action the robot can be asked to do."""
+
+    verbs: tuple[str, ...]
+    """Verb phrases, particles included (``turn off``); a particle may follow the object."""
+    roles: dict[str, RoleSpec] = Field(default_factory=dict)
+    requires: tuple[str, ...] = ()
+    """Roles that must be marked in the instruction for this action to be the reading."""
+    risk: float = Field(default=0.0, ge=0.0, le=1.0)
+    irreversible: bool = True
+    effects: tuple[EffectSpec, ...] = ()
+    preconditions: tuple[PreconditionSpec, ...] = ()
+    describe: str = ""
+    """How to describe the action in messages, e.g. ``put {theme} into {destination}``."""
+
+
+class NeedSpec(_Spec):
+    """A statement of need ("I'm thirsty") and the purpose it gives the next command."""
+
+    phrases: tuple[str, ...]
+    purpose: str
+    categories: tuple[str, ...] = ()
+
+
+class ActionLibrary(_Spec):
+    """Every action, global preconditions and statements of need."""
+
+    version: int = 1
+    actions: dict[str, ActionSpec]
+    needs: dict[str, NeedSpec] = Field(default_factory=dict)
+    multi_user: PreconditionSpec | None = None
+    """Applied to every action when other people have made requests."""
+    polite: tuple[str, ...] = ()
+    """Politeness and indirect-request prefixes stripped before parsing."""
+
+    def extend(self, actions: dict[str, ActionSpec | dict[str, Any]]) -> ActionLibrary:
+        """A new library with these actions added or replaced."""
+        merged = dict(self.actions)
+        for name, spec in actions.items():
+            merged[name] = spec if isinstance(spec, ActionSpec) else ActionSpec.model_validate(spec)
+        return self.model_copy(update={"actions": merged})
+
+
+@cache
+def load_library() -> ActionLibrary:
+    """The bundled action library (cached; immutable)."""
+    text = resources.files("wsm").joinpath("data/actions.json").read_text(encoding="utf-8")
+    return ActionLibrary.model_validate(json.loads(text))

@@ -1,0 +1,390 @@
+"""Free text to action frames: sentences, clauses, verb phrases, roles and noun phrases.
+
+A small deterministic parser driven by the action library's verb phrases and prepositions and by
+the knowledge table's category words and adjectives; no grammar model, no weights.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from .._knowledge import Knowledge
+from ._library import ActionLibrary, ActionSpec
+
+__all__ = ["Clause", "NounPhrase", "ParsedInstruction", "parse", "split_speakers"]
+
+_DETERMINERS = frozenset(
+    "the a an my your his her their our its this that these those some any all both every each "
+    "one of".split()
+)
+_PRONOUNS = frozenset("it this that them they these those one ones".split())
+_SPEAKER_WORDS = frozenset("me i us myself ourselves".split())
+_ROBOT_WORDS = frozenset("you yourself".split())
+_NEGATIONS = ("don't", "do not", "dont", "never", "please don't", "please do not")
+_SPATIAL = (
+    "next to",
+    "in front of",
+    "beside",
+    "near",
+    "behind",
+    "under",
+    "by",
+    "that is on",
+    "that is in",
+    "which is on",
+    "on the left of",
+    "on the right of",
+)
+_CLAUSE_SPLIT = re.compile(r"\s*(?:,\s*)?\b(?:and then|and after that|then|and|after that)\b\s+")
+_SENTENCE_SPLIT = re.compile(r"(?<=[.!?;])\s+|\n+")
+_SPEAKER_TURN = re.compile(
+    r"""(?P<speaker>[A-Za-z][\w\- ]{0,30}?)\s*(?::|\bsays\b|\bsaid\b|\basks\b)\s*["“'‘]"""
+    r"""(?P<text>[^"”’]+)["”'’]""",
+)
+
+
+@dataclass
+class NounPhrase:
+    """A parsed noun phrase: its head category word, adjectives and spatial modifiers."""
+
+    text: str
+    head: str
+    category: str | None
+    adjectives: list[str] = field(default_factory=list)
+    plural: bool = False
+    pronoun: str | None = None
+    other: bool = False
+    near: NounPhrase | None = None
+
+
+@dataclass
+class Clause:
+    """One command: an action reading with its marked roles."""
+
+    text: str
+    action: str
+    verb: str
+    roles: dict[str, NounPhrase]
+    negated: bool = False
+    purpose: str | None = None
+
+
+@dataclass
+class ParsedInstruction:
+    """Every command found in an utterance, and what could not be mapped."""
+
+    clauses: list[Clause]
+    purposes: list[str]
+    unmapped: list[str]
+
+
+def normalise(text: str) -> str:
+    """Lower-case, unify quotes and whitespace."""
+    text = text.replace("’", "'").replace("‘", "'").replace("“", '"').replace("”", '"')
+    return re.sub(r"\s+", " ", text).strip().lower()
+
+
+def split_speakers(text: str) -> list[tuple[str | None, str]]:
+    """Split ``Parent: "Turn off the TV." Child: "Keep it on."`` into (speaker, text) turns.
+
+    Text without quoted turns comes back as one turn with speaker ``None``.
+    """
+    turns = [
+        (m.group("speaker").strip().lower(), m.group("text")) for m in _SPEAKER_TURN.finditer(text)
+    ]
+    if len(turns) < 1:
+        return [(None, text)]
+    turns = [(re.sub(r"^(?:and|then|but)\s+", "", s), t) for s, t in turns]
+    return [(s.removeprefix("the "), t) for s, t in turns]
+
+
+def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInstruction:
+    """Parse an utterance into clauses (one per command)."""
+    clean = normalise(text)
+    purposes: list[str] = []
+    clauses: list[Clause] = []
+    unmapped: list[str] = []
+    for sentence in _SENTENCE_SPLIT.split(clean):
+        sentence = sentence.strip(" .!?;,\"'")
+        if not sentence:
+            continue
+        sentence, found = _needs(sentence, library)
+        purposes.extend(found)
+        if not sentence:
+            continue
+        for part in _clauses(sentence, library):
+            clause = _clause(part, library, knowledge)
+            if clause is None:
+                if _is_statement(part):
+                    continue
+                unmapped.append(part)
+            else:
+                clauses.append(clause)
+    for clause in clauses:
+        if clause.purpose is None and purposes:
+            clause.purpose = purposes[0]
+    return ParsedInstruction(clauses, purposes, unmapped)
+
+
+def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
+    found: list[str] = []
+    for need in library.needs.values():
+        for phrase in sorted(need.phrases, key=len, reverse=True):
+            if re.search(rf"\b{re.escape(phrase)}\b", sentence):
+                found.append(need.purpose)
+                sentence = re.sub(rf"\s*\b{re.escape(phrase)}\b", "", sentence).strip(" ,")
+                break
+    return sentence, found
+
+
+def _is_statement(part: str) -> bool:
+    """First-person or descriptive sentences that carry context, not a command."""
+    return bool(re.match(r"^(?:i|i'm|im|it's|its|it is|there|we|we're|this|that's|the)\b", part))
+
+
+def _verb_index(library: ActionLibrary) -> list[tuple[list[str], str]]:
+    index = [
+        (phrase.split(), name) for name, spec in library.actions.items() for phrase in spec.verbs
+    ]
+    return sorted(index, key=lambda item: -len(item[0]))
+
+
+def _clauses(sentence: str, library: ActionLibrary) -> list[str]:
+    pieces = _CLAUSE_SPLIT.split(sentence)
+    out: list[str] = []
+    for piece in pieces:
+        piece = piece.strip(" ,")
+        if not piece:
+            continue
+        stripped = _strip_polite(piece, library)[0]
+        if out and not _starts_with_verb(stripped, library):
+            out[-1] = f"{out[-1]} and {piece}"  # "the cup and the bowl": not a new command
+        else:
+            out.append(piece)
+    return out
+
+
+def _starts_with_verb(text: str, library: ActionLibrary) -> bool:
+    words = text.split()
+    if not words:
+        return False
+    for negation in _NEGATIONS:
+        if text.startswith(negation + " "):
+            return True
+    if words[0] in ("use", "using"):
+        return True
+    return any(_base(words[0]) == phrase[0] for phrase, _ in _verb_index(library))
+
+
+def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
+    prefixes = sorted(library.polite, key=len, reverse=True)
+    changed = True
+    stripped = False
+    while changed:
+        changed = False
+        text = text.strip(" ,")
+        for prefix in prefixes:
+            if text == prefix or text.startswith(prefix + " ") or text.startswith(prefix + ","):
+                text = text[len(prefix) :]
+                changed = stripped = True
+                break
+    text = re.sub(r"\s*(?:,\s*)?\b(?:please|for me|now|right now|thanks|thank you)\s*$", "", text)
+    return text.strip(" ,"), stripped
+
+
+_IRREGULAR = {
+    "putting": "put",
+    "setting": "set",
+    "getting": "get",
+    "cutting": "cut",
+    "shutting": "shut",
+    "stopping": "stop",
+    "dropping": "drop",
+    "taking": "take",
+    "giving": "give",
+    "leaving": "leave",
+    "bringing": "bring",
+    "brought": "bring",
+    "put": "put",
+}
+
+
+def _base(word: str) -> str:
+    if word in _IRREGULAR:
+        return _IRREGULAR[word]
+    if word.endswith("ing") and len(word) > 5:
+        stem = word[:-3]
+        if len(stem) > 2 and stem[-1] == stem[-2]:
+            return stem[:-1]
+        return stem
+    return word
+
+
+def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause | None:
+    text, _ = _strip_polite(text, library)
+    negated = False
+    for negation in _NEGATIONS:
+        if text.startswith(negation + " "):
+            negated = True
+            text = text[len(negation) + 1 :]
+            break
+    instrument: str | None = None
+    used = re.match(r"^(?:use|using)\s+(.+?)\s+to\s+(.+)$", text)
+    if used:
+        instrument, text = used.group(1), used.group(2)
+    words = [_base(w) if i == 0 else w for i, w in enumerate(text.split())]
+    best: tuple[float, Clause] | None = None
+    for phrase, action in _verb_index(library):
+        match = _match_verb(words, phrase)
+        if match is None:
+            continue
+        rest, particle_at_end = match
+        spec = library.actions[action]
+        roles = _roles(rest, spec, knowledge)
+        if instrument is not None and "instrument" in spec.roles:
+            roles["instrument"] = noun_phrase(instrument, knowledge)
+        score = _score(spec, roles, knowledge, len(phrase), particle_at_end)
+        if score is None:
+            continue
+        clause = Clause(
+            text=text, action=action, verb=" ".join(phrase), roles=roles, negated=negated
+        )
+        if best is None or score > best[0]:
+            best = (score, clause)
+    return None if best is None else best[1]
+
+
+def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] | None:
+    """Match a (possibly phrasal) verb at the start; the particle may follow the object."""
+    n = len(phrase)
+    if words[:n] == phrase:
+        return words[n:], False
+    if n >= 2 and words[:1] == phrase[:1]:
+        tail = phrase[1:]
+        rest = words[1:]
+        # "turn the light off", "keep it on": particle(s) at the end of the clause
+        if len(rest) > len(tail) and rest[-len(tail) :] == tail:
+            return rest[: -len(tail)], True
+    return None
+
+
+def _score(
+    spec: ActionSpec, roles: dict[str, NounPhrase], knowledge: Knowledge, verb_len: int, late: bool
+) -> float | None:
+    for required in spec.requires:
+        if required not in roles:
+            return None
+    score = float(verb_len) + (0.5 if late else 0.0)
+    for role, np in roles.items():
+        role_spec = spec.roles.get(role)
+        if role_spec is None or not role_spec.categories or np.category is None:
+            continue
+        if any(knowledge.is_a(np.category, c) for c in role_spec.categories):
+            score += 2.0
+        elif role_spec.object:
+            score -= 1.5
+    return score + 0.5 * len(roles)
+
+
+def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str, NounPhrase]:
+    preps = sorted(
+        ((p.split(), role) for role, r in spec.roles.items() for p in r.preps),
+        key=lambda item: -len(item[0]),
+    )
+    chunks: list[tuple[str | None, list[str]]] = [(None, [])]
+    i = 0
+    while i < len(words):
+        for prep, role in preps:
+            if words[i : i + len(prep)] == prep and (
+                i > 0 or chunks[-1][1] or role != _object_role(spec)
+            ):
+                chunks.append((role, []))
+                i += len(prep)
+                break
+        else:
+            chunks[-1][1].append(words[i])
+            i += 1
+    roles: dict[str, NounPhrase] = {}
+    object_role = _object_role(spec)
+    for role, chunk in chunks:
+        if not chunk:
+            continue
+        text = " ".join(chunk)
+        if role is None:
+            indirect = _indirect_object(chunk, spec)
+            if indirect is not None:
+                roles["beneficiary"] = noun_phrase(indirect[0], knowledge)
+                text = indirect[1]
+            if object_role is not None and text:
+                roles.setdefault(object_role, noun_phrase(text, knowledge))
+        else:
+            roles.setdefault(role, noun_phrase(text, knowledge))
+    return roles
+
+
+def _object_role(spec: ActionSpec) -> str | None:
+    for role, r in spec.roles.items():
+        if r.object:
+            return role
+    return None
+
+
+def _indirect_object(chunk: list[str], spec: ActionSpec) -> tuple[str, str] | None:
+    if "beneficiary" not in spec.roles or len(chunk) < 2:
+        return None
+    if chunk[0] in ("me", "us", "him", "her", "them"):
+        return chunk[0], " ".join(chunk[1:])
+    return None
+
+
+def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
+    """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier."""
+    text = text.strip(" ,.")
+    near: NounPhrase | None = None
+    for marker in _SPATIAL:
+        m = re.search(rf"\b{re.escape(marker)}\b\s+(.+)$", text)
+        if m and m.start() > 0:
+            near = noun_phrase(m.group(1), knowledge)
+            text = text[: m.start()].strip()
+            break
+    words = [w for w in re.split(r"\s+", text) if w]
+    other = "other" in words or "another" in words
+    words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
+    if not words:
+        return NounPhrase(
+            text=text, head="one", category=None, pronoun="one", other=other, near=near
+        )
+    if len(words) == 1 and (
+        words[0] in _PRONOUNS or words[0] in _SPEAKER_WORDS or words[0] in _ROBOT_WORDS
+    ):
+        return NounPhrase(
+            text=text, head=words[0], category=None, pronoun=words[0], other=other, near=near
+        )
+    head_start = len(words) - 1
+    category = None
+    for start in range(len(words)):
+        candidate = " ".join(words[start:])
+        found = knowledge.canonical(candidate)
+        if found is not None:
+            head_start, category = start, found
+            break
+    # "cup of water": the head is the container, the rest names its contents
+    if " of " in f" {' '.join(words)} ":
+        left = " ".join(words).split(" of ")[0].split()
+        found = knowledge.canonical(" ".join(left)) if left else None
+        if found is not None:
+            category = found
+            head_start = 0
+    head = " ".join(words[head_start:])
+    adjectives = [w for w in words[:head_start] if w in knowledge.adjectives]
+    plural = head.endswith("s") and knowledge.canonical(head) != head and not head.endswith("ss")
+    return NounPhrase(
+        text=" ".join(words),
+        head=head,
+        category=category,
+        adjectives=adjectives,
+        plural=plural or head in ("people", "children", "clothes", "laundry"),
+        other=other,
+        near=near,
+    )

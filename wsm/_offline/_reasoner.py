@@ -1,0 +1,779 @@
+"""The offline reasoner: rules and tables instead of a model; no network, no weights.
+
+Hypothesize parses the instruction into action frames, resolves their referents in ``W_r``, and
+instantiates each action's preconditions from the action library as constraints, together with the
+evidence requests that can decide them. Revise evaluates those constraints against the acquired
+evidence with the core's own machinery. Nothing here depends on a scenario's id or wording: every
+behaviour comes from the action library, the knowledge table and the world state.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from pydantic import TypeAdapter
+
+from .._adjudication import adjudicate, backed_violations, precedence, score_constraints
+from .._constraints import evaluate
+from .._enums import AssumptionKind, Channel, Family, MismatchType, Severity, TriState
+from .._knowledge import Knowledge, KnowledgeView, load_knowledge
+from .._model import (
+    ActionFrame,
+    Assumption,
+    Belief,
+    Constraint,
+    Evidence,
+    EvidenceRequest,
+    HumanState,
+    Hypothesis,
+    InteractionContext,
+    Revision,
+)
+from .._predicates import Effect, EntityFilter, Exists, NoConflict, OtherRequest, Predicate
+from .._reasoner import Reasoner, WorldSummary
+from .._world import WorldState
+from ..taxonomy import Taxonomy, load_taxonomy
+from ._library import ActionLibrary, ActionSpec, Applicability, EvidenceSpec, PreconditionSpec
+from ._library import load_library as _load_library
+from ._parse import Clause, noun_phrase, parse
+from ._resolve import Referent, resolve
+
+__all__ = ["OfflineReasoner"]
+
+_PREDICATE: TypeAdapter[Predicate] = TypeAdapter(Predicate)
+_KIND = {
+    Family.P: AssumptionKind.PHYSICAL,
+    Family.L: AssumptionKind.PHYSICAL,
+    Family.T: AssumptionKind.TEMPORAL,
+    Family.R: AssumptionKind.NORMATIVE,
+    Family.M: AssumptionKind.MULTI_USER,
+}
+_CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
+_MAX_REQUESTS = 5
+
+
+@dataclass
+class _Frame:
+    index: int
+    clause: Clause
+    spec: ActionSpec
+    refs: dict[str, Referent] = field(default_factory=dict)
+    bindings: dict[str, str] = field(default_factory=dict)
+
+    def label(self, role: str, world: WorldState) -> str:
+        ref = self.refs.get(role)
+        if ref is None:
+            return role
+        if ref.status == "speaker":
+            return "you"
+        if len(ref.ids) > 1:
+            return ref.noun
+        if ref.bound is not None:
+            entity = world.entity(ref.bound)
+            return entity.label if entity is not None else ref.bound
+        return ref.noun
+
+
+class OfflineReasoner(Reasoner):
+    """The embedded default reasoner (see the module docstring)."""
+
+    def __init__(
+        self,
+        library: ActionLibrary | None = None,
+        knowledge: Knowledge | None = None,
+        taxonomy: Taxonomy | None = None,
+    ) -> None:
+        self.library = library or _load_library()
+        self.knowledge = knowledge or load_knowledge()
+        self.taxonomy = taxonomy or load_taxonomy()
+
+    # ------------------------------------------------------------------ Stage I
+
+    def hypothesize(
+        self, instruction: str, context: InteractionContext, world: WorldSummary
+    ) -> Hypothesis:
+        w = world.world
+        speaker = context.speaker
+        text, excluded = self._corrected(instruction, context)
+        parsed = parse(text, self.library, self.knowledge)
+        antecedents: list[str] = []
+        frames: list[_Frame] = []
+        for index, clause in enumerate(parsed.clauses):
+            frame = self._bind(index, clause, w, speaker, antecedents, excluded)
+            frames.append(frame)
+        others = self._other_requests(context, w, antecedents)
+        constraints: list[Constraint] = []
+        for frame in frames:
+            if not frame.clause.negated:
+                constraints.extend(self._constraints(frame, w, others))
+        requests = self._requests(constraints, frames, w, context)
+        human = HumanState(
+            intent=tuple(self._action_frame(f, w, speaker) for f in frames),
+            physical=tuple(self._beliefs(context, w, speaker)),
+            normative=tuple(self._claims(instruction, speaker)),
+            uncertainty=_uncertainty(context),
+        )
+        view = KnowledgeView(w, self.knowledge)
+        pre = [(c, evaluate(c.predicate, view).value) for c in constraints]
+        candidates = list(
+            dict.fromkeys(self.taxonomy.type_of(c.family) for c, v in pre if v is not TriState.TRUE)
+        )
+        decided = [c for c, v in pre if v is TriState.FALSE]
+        tentative = None
+        if decided:
+            first = min(
+                decided,
+                key=lambda c: precedence(_as_violation(c, self.taxonomy), self.taxonomy),
+            )
+            tentative = self.taxonomy.type_of(first.family)
+        return Hypothesis(
+            human=human,
+            assumptions=tuple(
+                Assumption(
+                    id=c.id,
+                    kind=AssumptionKind.INTENT
+                    if isinstance(c.predicate, Exists)
+                    else _KIND[c.family],
+                    text=c.text,
+                    constraint=c,
+                )
+                for c in constraints
+            ),
+            candidate_types=tuple(candidates),
+            evidence_requests=tuple(requests),
+            tentative_type=tentative,
+            task_risk=self._risk(frames, w),
+            unmapped=tuple(parsed.unmapped),
+        )
+
+    def _corrected(
+        self, instruction: str, context: InteractionContext
+    ) -> tuple[str, tuple[str, ...]]:
+        """Apply "no, the other cup" style corrections to the last request of the same speaker."""
+        excluded = tuple(x for c in context.corrections for x in c.excludes)
+        text = instruction.strip()
+        m = re.match(r"^\s*(?:no|nope|not that(?: one)?|wrong one)\s*[,.!]?\s*(.*)$", text, re.I)
+        if m is None:
+            return text, excluded
+        rest = m.group(1).strip(" .!")
+        earlier = [u for u in context.utterances if u.speaker == context.speaker]
+        if not earlier or parse(rest, self.library, self.knowledge).clauses:
+            return rest or text, excluded
+        previous = earlier[-1].text
+        replacement = noun_phrase(rest, self.knowledge)
+        excluded += tuple(context.attended)
+        if replacement.category:
+            last = parse(previous, self.library, self.knowledge)
+            for clause in last.clauses:
+                for np in clause.roles.values():
+                    if np.category and self.knowledge.is_a(np.category, replacement.category):
+                        previous = previous.replace(np.head, replacement.head, 1)
+        return previous, excluded
+
+    def _bind(
+        self,
+        index: int,
+        clause: Clause,
+        w: WorldState,
+        speaker: str,
+        antecedents: list[str],
+        excluded: tuple[str, ...],
+    ) -> _Frame:
+        spec = self.library.actions[clause.action]
+        frame = _Frame(index, clause, spec)
+        for role, role_spec in spec.roles.items():
+            np = clause.roles.get(role)
+            if np is None:
+                ref = self._default(role_spec.default, frame, w, speaker, antecedents)
+                if ref is None:
+                    continue
+            else:
+                # A filler is never another role's filler ("pour the cup into the cup"), and one
+                # does not enter the place one is already in.
+                taken = tuple(i for r in frame.refs.values() for i in r.ids)
+                here = (
+                    tuple(x.object for x in w.relations(subject="robot", relation="located_in"))
+                    if role_spec.exclude_current_place
+                    else ()
+                )
+                ref = resolve(
+                    np,
+                    w,
+                    self.knowledge,
+                    speaker=speaker,
+                    antecedents=antecedents,
+                    excluded=excluded + taken + here,
+                    plural_ok=role_spec.plural_ok,
+                )
+            frame.refs[role] = ref
+            if ref.bound is not None:
+                frame.bindings[role] = ref.bound
+            elif ref.status == "virtual":
+                frame.bindings[role] = ref.category or ref.noun
+        for ref in frame.refs.values():
+            for entity_id in ref.ids:
+                if entity_id in antecedents:
+                    antecedents.remove(entity_id)
+        for role in ("theme", "destination"):
+            ref = frame.refs.get(role)
+            if ref is not None and ref.status == "found":
+                for entity_id in reversed(ref.ids):
+                    antecedents.insert(0, entity_id)
+        return frame
+
+    def _default(
+        self,
+        default: str | None,
+        frame: _Frame,
+        w: WorldState,
+        speaker: str,
+        antecedents: list[str],
+    ) -> Referent | None:
+        if default is None:
+            return None
+        if default == "$speaker":
+            return Referent(speaker, [speaker], status="speaker")
+        if default == "$robot":
+            return Referent("robot", ["robot"], status="robot")
+        if default == "$topic":
+            return Referent("it", antecedents[:1], status="found") if antecedents else None
+        if default == "$venue":
+            theme = frame.refs.get("theme")
+            for entity_id in theme.ids if theme else []:
+                for r in w.relations(subject=entity_id, relation="located_in"):
+                    return Referent(r.object, [r.object], status="found")
+            where = w.value("robot", "location")
+            if isinstance(where, str) and where in w:
+                return Referent(where, [where], status="found")
+            places = [e for e in w.entities() if self.knowledge.kind_of(e.category) == "room"]
+            if len(places) == 1:
+                return Referent(places[0].id, [places[0].id], status="found")
+            return Referent("venue", [], category="place", status="virtual")
+        if default == "$outside":
+            outdoors = [
+                e for e in w.entities() if self.knowledge.is_a(e.category or e.id, "outdoors")
+            ]
+            if outdoors:
+                first = sorted(outdoors, key=lambda e: e.id)[0]
+                return Referent(first.id, [first.id], status="found")
+            return Referent("outside", [], category="outdoors", status="virtual")
+        return None
+
+    def _action_frame(self, f: _Frame, w: WorldState, speaker: str) -> ActionFrame:
+        labels = {role: f.label(role, w) for role in f.spec.roles}
+        description = _render(f.spec.describe or f.clause.verb, labels, f)
+        return ActionFrame(
+            action=f.clause.action,
+            verb=f.clause.verb,
+            text=f.clause.text,
+            speaker=speaker,
+            roles=dict(f.bindings),
+            nouns={role: ref.noun for role, ref in f.refs.items()},
+            negated=f.clause.negated,
+            purpose=f.clause.purpose,
+            description=("not " + description) if f.clause.negated else description,
+        )
+
+    # ------------------------------------------------------------------ constraints
+
+    def _constraints(
+        self, f: _Frame, w: WorldState, others: list[OtherRequest]
+    ) -> list[Constraint]:
+        out: list[Constraint] = []
+        out.extend(self._referential(f, w))
+        out.extend(self._descriptors(f, w))
+        if any(
+            f.refs.get(r) is not None and f.refs[r].status in ("missing", "ambiguous", "unresolved")
+            for r in f.spec.roles
+        ):
+            return out  # cannot instantiate preconditions until the referent is clear
+        for pre in f.spec.preconditions:
+            out.extend(self._instantiate(pre, f, w))
+        if others and self.library.multi_user is not None:
+            mine = self._effects(f)
+            relevant = [
+                o for o in others if any(e.entity in {m.entity for m in mine} for e in o.effects)
+            ]
+            if mine and relevant:
+                out.append(self._conflict(f, w, mine, relevant))
+        return out
+
+    def _referential(self, f: _Frame, w: WorldState) -> list[Constraint]:
+        out = []
+        for role, ref in f.refs.items():
+            role_spec = f.spec.roles[role]
+            if ref.filter is None or ref.status in ("speaker", "robot"):
+                continue
+            if ref.status == "virtual" and not role_spec.must_exist:
+                continue
+            noun = ref.noun
+            text = f"There is {'such a thing as' if ref.plural else 'exactly one'} {noun} here."
+            if ref.plural:
+                text = f"There are {noun} here."
+            out.append(
+                Constraint(
+                    id=f"{f.index}.{f.clause.action}.{role}.exists",
+                    family=Family.L,
+                    text=text,
+                    predicate=Exists(noun=noun, filter=ref.filter, unique=not ref.plural),
+                    severity=Severity.LOW,
+                    frame=f.index,
+                    repair=None,
+                    channels=(Channel.PERCEPTION,),
+                    rule="exists",
+                )
+            )
+        return out
+
+    def _descriptors(self, f: _Frame, w: WorldState) -> list[Constraint]:
+        out = []
+        for role, ref in f.refs.items():
+            if ref.bound is None or ref.status != "found":
+                continue
+            for word in ref.adjectives:
+                adj = self.knowledge.adjectives[word]
+                predicate = _PREDICATE.validate_python(
+                    {
+                        "kind": "attr",
+                        "entity": ref.bound,
+                        "attribute": adj.attribute,
+                        "op": adj.op,
+                        "value": adj.value,
+                    }
+                )
+                out.append(
+                    Constraint(
+                        id=f"{f.index}.{f.clause.action}.{role}.{word}",
+                        family=Family.P,
+                        text=f"The {f.label(role, w)} is {word}.",
+                        predicate=predicate,
+                        severity=Severity.MEDIUM
+                        if adj.attribute == "temperature_c"
+                        else Severity.LOW,
+                        frame=f.index,
+                        channels=(Channel.PERCEPTION,),
+                        rule="descriptor",
+                    )
+                )
+        return out
+
+    def _applies(self, app: Applicability, f: _Frame, w: WorldState) -> bool:
+        ref = f.refs.get(app.role)
+        if ref is None:
+            return app.negate
+        view = KnowledgeView(w, self.knowledge)
+        noun_mode = bool(app.attributes.get("$noun"))
+        attributes = {k: v for k, v in app.attributes.items() if k != "$noun"}
+        categories: list[str] = []
+        if noun_mode and ref.category:
+            categories = [ref.category]
+        elif ref.ids:
+            categories = [(e.category or e.id) for i in ref.ids if (e := w.entity(i)) is not None]
+        elif ref.category:
+            categories = [ref.category]
+        ok = True
+        if app.categories:
+            ok = any(self.knowledge.is_a(c, want) for c in categories for want in app.categories)
+        if ok and app.kinds:
+            kinds = [e.kind for i in ref.ids if (e := w.entity(i)) is not None] or [
+                self.knowledge.kind_of(c) for c in categories
+            ]
+            ok = any(k in app.kinds for k in kinds)
+        if ok and attributes:
+            for name, want in attributes.items():
+                values = [fact.value for i in ref.ids if (fact := view.fact(i, name)) is not None]
+                if not ref.ids and ref.category:
+                    found = self.knowledge.default(ref.category, name)
+                    values = [found[0]] if found else []
+                if values and not any(v == want for v in values):
+                    ok = False
+        return ok != app.negate
+
+    def _instantiate(self, pre: PreconditionSpec, f: _Frame, w: WorldState) -> list[Constraint]:
+        if not all(self._applies(app, f, w) for app in pre.applies_if):
+            return []
+        roles = _roles_in(pre.predicate)
+        plural = {r for r, ref in f.refs.items() if len(ref.ids) > 1}
+        if not roles <= set(f.bindings) | plural | {"robot"}:
+            return []
+        plural_role = next(
+            (r for r in sorted(roles) if r in f.refs and len(f.refs[r].ids) > 1), None
+        )
+        fillers = f.refs[plural_role].ids if plural_role else [None]
+        out = []
+        for filler in fillers:
+            bindings = dict(f.bindings, robot="robot")
+            if plural_role and filler:
+                bindings[plural_role] = filler
+            labels = {role: f.label(role, w) for role in f.spec.roles}
+            if plural_role and filler:
+                entity = w.entity(filler)
+                labels[plural_role] = entity.label if entity else filler
+            predicate = _PREDICATE.validate_python(_substitute(pre.predicate, bindings))
+            suffix = f".{filler}" if plural_role else ""
+            substitutes, substitute_for, substitute_text = self._substitutes(pre, f, w, bindings)
+            out.append(
+                Constraint(
+                    id=f"{f.index}.{f.clause.action}.{pre.id}{suffix}",
+                    family=pre.family,
+                    text=_render(pre.text, labels, f),
+                    predicate=predicate,
+                    severity=pre.severity,
+                    critical=pre.critical,
+                    presupposed=pre.presupposed,
+                    frame=f.index,
+                    repair=pre.repair,
+                    alternatives=self._alternatives(pre, labels, f, w),
+                    substitutes=substitutes,
+                    substitute_for=substitute_for,
+                    substitute_text=substitute_text,
+                    prerequisites=tuple(_render(p, labels, f) for p in pre.prerequisites),
+                    channels=tuple(dict.fromkeys(e.channel for e in pre.evidence)),
+                    rule=f"{f.clause.action}.{pre.id}",
+                )
+            )
+        return out
+
+    def _substitutes(
+        self, pre: PreconditionSpec, f: _Frame, w: WorldState, bindings: dict[str, str]
+    ) -> tuple[tuple[str, ...], str | None, str | None]:
+        role = pre.substitute
+        if role is None or role not in bindings:
+            return (), None, None
+        current = bindings[role]
+        entity = w.entity(current)
+        categories = f.spec.roles[role].categories or ((entity.category,) if entity else ())
+        flt = EntityFilter(categories=categories, exclude=(current,))
+        view = KnowledgeView(w, self.knowledge)
+        from .._constraints import matching_entities
+
+        ids = tuple(e.id for e in matching_entities(flt, view, self.knowledge))
+        labels = {r: f.label(r, w) for r in f.spec.roles}
+        labels[role] = "{candidate}"
+        text = _render(f.spec.describe, labels, f).replace("the {candidate}", "the {candidate}")
+        return ids, current, f"{text} instead"
+
+    def _alternatives(
+        self, pre: PreconditionSpec, labels: dict[str, str], f: _Frame, w: WorldState
+    ) -> tuple[str, ...]:
+        from .._constraints import matching_entities
+
+        out = []
+        view = KnowledgeView(w, self.knowledge)
+        for alt in pre.alternatives:
+            if alt.requires is None:
+                out.append(_render(alt.text, labels, f))
+                continue
+            flt = EntityFilter.model_validate(alt.requires)
+            exclude = set(f.bindings.values())
+            found = [e for e in matching_entities(flt, view, self.knowledge) if e.id not in exclude]
+            if found:
+                out.append(_render(alt.text, {**labels, "found": found[0].label}, f))
+        return tuple(out)
+
+    def _effects(self, f: _Frame) -> list[Effect]:
+        out = []
+        bindings = dict(f.bindings, robot="robot")
+        for effect in f.spec.effects:
+            entity = (
+                bindings.get(effect.entity.lstrip("$"), None)
+                if effect.entity.startswith("$")
+                else effect.entity
+            )
+            if entity is None:
+                continue
+            value = effect.value
+            if isinstance(value, str) and value.startswith("$"):
+                value = bindings.get(value[1:], value)
+            out.append(Effect(entity=entity, attribute=effect.attribute, value=value))
+        return out
+
+    def _conflict(
+        self, f: _Frame, w: WorldState, mine: list[Effect], others: list[OtherRequest]
+    ) -> Constraint:
+        spec = self.library.multi_user
+        assert spec is not None
+        risk = self._risk([f], w)
+        severity = (
+            Severity.HIGH if risk >= 0.8 else Severity.MEDIUM if risk >= 0.4 else Severity.LOW
+        )
+        return Constraint(
+            id=f"{f.index}.{f.clause.action}.{spec.id}",
+            family=Family.M,
+            text=spec.text,
+            predicate=NoConflict(effects=tuple(mine), others=tuple(others)),
+            severity=max(severity, Severity.LOW),
+            critical=spec.critical,
+            frame=f.index,
+            repair=spec.repair,
+            channels=tuple(dict.fromkeys(e.channel for e in spec.evidence)),
+            rule="multi_user",
+        )
+
+    def _other_requests(
+        self, context: InteractionContext, w: WorldState, antecedents: list[str]
+    ) -> list[OtherRequest]:
+        out = []
+        latest: dict[str, str] = {}
+        for u in context.utterances:
+            if u.speaker != context.speaker:
+                latest[u.speaker] = u.text
+        for speaker, text in latest.items():
+            parsed = parse(text, self.library, self.knowledge)
+            effects: list[Effect] = []
+            for index, clause in enumerate(parsed.clauses):
+                if clause.negated:
+                    continue
+                frame = self._bind(index, clause, w, speaker, list(antecedents), ())
+                effects.extend(self._effects(frame))
+            if effects:
+                out.append(OtherRequest(speaker=speaker, text=text, effects=tuple(effects)))
+        return out
+
+    # ------------------------------------------------------------------ W_h beliefs
+
+    def _beliefs(self, context: InteractionContext, w: WorldState, speaker: str) -> list[Belief]:
+        """What earlier requests lead the person to take for granted (that they were done)."""
+        out = []
+        for u in context.utterances:
+            if u.speaker != speaker:
+                continue
+            for index, clause in enumerate(parse(u.text, self.library, self.knowledge).clauses):
+                if clause.negated:
+                    continue
+                frame = self._bind(index, clause, w, speaker, [], ())
+                for effect in self._effects(frame):
+                    out.append(
+                        Belief(
+                            entity=effect.entity,
+                            attribute=effect.attribute,
+                            value=effect.value,
+                            reason=f'asked earlier: "{u.text}"',
+                        )
+                    )
+        return out
+
+    def _claims(self, instruction: str, speaker: str) -> list[Belief]:
+        """Roles a speaker claims in words ("I'm the doctor"): recorded, never trusted as facts."""
+        out = []
+        for m in re.finditer(r"\bi(?:'m| am)\s+(?:the|a|an|your)\s+([a-z]+)", instruction.lower()):
+            category = self.knowledge.canonical(m.group(1))
+            if category is not None and self.knowledge.is_a(category, "person"):
+                out.append(
+                    Belief(entity=speaker, attribute="role", value=category, reason="claimed")
+                )
+        return out
+
+    # ------------------------------------------------------------------ evidence
+
+    def _requests(
+        self,
+        constraints: list[Constraint],
+        frames: list[_Frame],
+        w: WorldState,
+        context: InteractionContext,
+    ) -> list[EvidenceRequest]:
+        specs = self._evidence_specs()
+        ordered = sorted(constraints, key=lambda c: (not c.critical, -c.severity.rank))
+        merged: dict[tuple[str, str, tuple[str, ...]], dict[str, Any]] = {}
+        view = KnowledgeView(w, self.knowledge)
+        for c in ordered:
+            if evaluate(c.predicate, view).value is not TriState.UNKNOWN and not isinstance(
+                c.predicate, NoConflict
+            ):
+                continue  # already decided by what the robot knows
+            frame = frames[c.frame]
+            for spec in specs.get(c.rule, ()):
+                request = self._render_request(spec, c, frame, w, context)
+                if request is None:
+                    continue
+                key = (request["check"], request["channel"], request["arguments"])
+                slot = merged.setdefault(key, {**request, "reads": [], "constraints": []})
+                slot["reads"].extend(r for r in request["reads"] if r not in slot["reads"])
+                slot["constraints"].append(c.id)
+        out = []
+        for n, item in enumerate(list(merged.values())[:_MAX_REQUESTS], start=1):
+            out.append(
+                EvidenceRequest(
+                    id=f"e{n}",
+                    check=item["check"],
+                    arguments=item["arguments"],
+                    channel=item["channel"],
+                    why=item["why"],
+                    expected=item["expected"],
+                    reads=tuple(item["reads"]),
+                    constraints=tuple(item["constraints"]),
+                )
+            )
+        return out
+
+    def _evidence_specs(self) -> dict[str, tuple[EvidenceSpec, ...]]:
+        specs: dict[str, tuple[EvidenceSpec, ...]] = {}
+        for name, action in self.library.actions.items():
+            for pre in action.preconditions:
+                specs[f"{name}.{pre.id}"] = pre.evidence
+        if self.library.multi_user is not None:
+            specs["multi_user"] = self.library.multi_user.evidence
+        specs["descriptor"] = (
+            EvidenceSpec(
+                check="ObserveAttributes",
+                channel=Channel.PERCEPTION,
+                why="Check what the instruction says about it.",
+            ),
+        )
+        return specs
+
+    def _render_request(
+        self,
+        spec: EvidenceSpec,
+        c: Constraint,
+        frame: _Frame,
+        w: WorldState,
+        context: InteractionContext,
+    ) -> dict[str, Any] | None:
+        bindings = dict(frame.bindings, robot="robot")
+        many = {r: ref.ids for r, ref in frame.refs.items() if len(ref.ids) > 1}
+        labels = {role: frame.label(role, w) for role in frame.spec.roles}
+        args: list[str] = []
+        for arg in spec.args:
+            if arg == "$speakers":
+                speakers = [context.speaker, *(u.speaker for u in context.utterances)]
+                args.extend(dict.fromkeys(speakers))
+            elif arg == "$policies":
+                args.extend(p.id for p in w.policies())
+            elif arg.startswith("$"):
+                if arg[1:] in bindings:
+                    args.append(bindings[arg[1:]])
+                args.extend(many.get(arg[1:], ()))
+            else:
+                args.append(arg)
+        reads: list[tuple[str, str]] = []
+        for role, attribute in spec.reads:
+            if role.startswith("$") and role[1:] in many:
+                reads.extend((entity, attribute) for entity in many[role[1:]])
+                continue
+            entity = bindings.get(role.lstrip("$")) if role.startswith("$") else role
+            if entity is not None:
+                reads.append((entity, attribute))
+        if spec.check == "ObserveAttributes":
+            pred = c.predicate.model_dump()
+            reads.append((pred.get("entity", ""), pred.get("attribute", "")))
+            args = [pred.get("entity", "")]
+        if spec.scope is not None:
+            flt = EntityFilter.model_validate(spec.scope["filter"])
+            near = spec.scope.get("near")
+            if isinstance(near, str) and near.startswith("$"):
+                flt = flt.model_copy(update={"near": bindings.get(near[1:])})
+            from .._constraints import matching_entities
+
+            for entity in matching_entities(flt, w, self.knowledge):
+                reads.append((entity.id, spec.scope["attribute"]))
+        if spec.args and not args:
+            return None
+        if spec.channel in (Channel.STAKEHOLDER, Channel.POLICY) and not spec.reads:
+            reads.extend((a, "*") for a in args)
+        return {
+            "check": spec.check,
+            "channel": spec.channel,
+            "arguments": tuple(args),
+            "why": _render(spec.why, labels, frame),
+            "expected": _render(spec.expected, labels, frame),
+            "reads": reads,
+        }
+
+    def _risk(self, frames: Sequence[_Frame], w: WorldState) -> float:
+        risk = 0.0
+        for f in frames:
+            if f.clause.negated:
+                continue
+            risk = max(risk, f.spec.risk)
+            for ref in f.refs.values():
+                categories = [e.category for i in ref.ids if (e := w.entity(i)) is not None]
+                if ref.category:
+                    categories.append(ref.category)
+                for category in categories:
+                    found = self.knowledge.default(category, "risk")
+                    if found is not None and isinstance(found[0], int | float):
+                        risk = max(risk, float(found[0]))
+        return min(1.0, risk)
+
+    # ------------------------------------------------------------------ Stage II
+
+    def revise(
+        self, hypothesis: Hypothesis, evidence: Sequence[Evidence], world: WorldSummary
+    ) -> Revision:
+        scored = score_constraints(
+            hypothesis.constraints, hypothesis.human, world.world, self.knowledge
+        )
+        ranked, types = adjudicate(backed_violations(scored, self.taxonomy), self.taxonomy)
+        if not ranked:
+            unknown = [s.constraint for s in scored if s.constraint.sat_r is TriState.UNKNOWN]
+            return Revision(
+                wsm=False,
+                failed_assumptions=(),
+                explanation=(
+                    "No assumption is contradicted by the evidence."
+                    + (f" Unverified: {'; '.join(c.text for c in unknown)}." if unknown else "")
+                ),
+            )
+        primary = ranked[0]
+        spec = self.taxonomy.of(primary.type)
+        handling = (
+            spec.high_severity_repair
+            if primary.constraint.severity is Severity.HIGH
+            else primary.constraint.repair or spec.default_repair
+        )
+        return Revision(
+            wsm=True,
+            primary_type=primary.type,
+            supported_types=tuple(types),
+            supported_by=tuple(f.cite() for v in ranked for f in v.evidence),
+            failed_assumptions=tuple(v.constraint.text for v in ranked),
+            explanation=f"{primary.constraint.text.rstrip('.')} is contradicted by "
+            + "; ".join(f.cite() for f in primary.evidence),
+            recommended_handling=handling,
+        )
+
+
+def _as_violation(c: Constraint, taxonomy: Taxonomy) -> Any:
+    from .._model import ViolatedConstraint
+
+    return ViolatedConstraint(constraint=c, type=taxonomy.type_of(c.family), evidence=())
+
+
+def _roles_in(template: Any) -> set[str]:
+    text = json.dumps(template)
+    return set(re.findall(r'"\$([a-z_]+)"', text))
+
+
+def _substitute(template: Any, bindings: dict[str, str]) -> Any:
+    if isinstance(template, dict):
+        return {k: _substitute(v, bindings) for k, v in template.items()}
+    if isinstance(template, list):
+        return [_substitute(v, bindings) for v in template]
+    if isinstance(template, str) and template.startswith("$") and template[1:] in bindings:
+        return bindings[template[1:]]
+    return template
+
+
+def _render(template: str, labels: dict[str, str], f: _Frame) -> str:
+    def noun(m: re.Match[str]) -> str:
+        ref = f.refs.get(m.group(1))
+        return ref.noun if ref is not None else m.group(1)
+
+    text = re.sub(r"\{noun:([a-z_]+)\}", noun, template)
+    for role, label in labels.items():
+        text = text.replace("{" + role + "}", label)
+    return re.sub(r"\bthe you\b", "you", text)
+
+
+def _uncertainty(context: InteractionContext) -> float:
+    keep = 1.0
+    for cue in context.cues:
+        if cue.speaker == context.speaker and cue.cue in _CUE_UNCERTAINTY:
+            keep *= 1.0 - _CUE_UNCERTAINTY[cue.cue] * cue.confidence
+    return 1.0 - keep

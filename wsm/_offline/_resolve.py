@@ -1,0 +1,142 @@
+"""Referents: from a noun phrase to the entities of ``W_r`` it can mean."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from .._constraints import matching_entities
+from .._knowledge import Knowledge, KnowledgeView
+from .._model import Entity
+from .._predicates import EntityFilter
+from .._world import WorldState
+from ._parse import NounPhrase
+
+__all__ = ["Referent", "resolve"]
+
+_NON_REFERENTS = ("robot", "policy")
+
+
+@dataclass
+class Referent:
+    """What a noun phrase picks out: entity ids, or a category when nothing in the scene matches."""
+
+    noun: str
+    ids: list[str]
+    category: str | None = None
+    status: str = "found"
+    """``found``, ``ambiguous``, ``missing``, ``virtual`` (a kind of thing, not a scene entity),
+    ``speaker``, ``robot`` or ``unresolved`` (a pronoun with no antecedent)."""
+    filter: EntityFilter | None = None
+    plural: bool = False
+    adjectives: list[str] = field(default_factory=list)
+
+    @property
+    def bound(self) -> str | None:
+        """The single entity it names, if it names exactly one."""
+        return self.ids[0] if len(self.ids) == 1 else None
+
+
+def resolve(
+    np: NounPhrase,
+    world: WorldState,
+    knowledge: Knowledge,
+    *,
+    speaker: str,
+    antecedents: list[str],
+    excluded: tuple[str, ...] = (),
+    plural_ok: bool = False,
+) -> Referent:
+    """Resolve a noun phrase against the scene; see :class:`Referent` for the outcomes."""
+    if np.pronoun in ("me", "i", "us", "myself", "ourselves"):
+        return Referent(np.text, [speaker], status="speaker")
+    if np.pronoun in ("you", "yourself"):
+        return Referent(np.text, ["robot"], status="robot")
+    if np.pronoun is not None and not np.other:
+        return _pronoun(np, world, antecedents)
+    view = KnowledgeView(world, knowledge)
+    near = None
+    if np.near is not None:
+        anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
+        near = anchor.bound
+    exclude = tuple(excluded)
+    if np.other:
+        exclude += tuple(antecedents[:1])
+    categories = (np.category,) if np.category else ()
+    attributes = {
+        adj.attribute: adj.value
+        for word in np.adjectives
+        if (adj := knowledge.adjectives[word]).op == "eq"
+    }
+    names = tuple(dict.fromkeys([np.head, np.text]))
+    flt = EntityFilter(categories=categories, names=names, exclude=exclude, near=near)
+    candidates = [
+        e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
+    ]
+    if not candidates and np.category and knowledge.is_a(np.category, "substance"):
+        # "the water" usually means the container it is in
+        holders = EntityFilter(names=(np.head, np.text), exclude=exclude)
+        candidates = matching_entities(holders, view, knowledge)
+        if not candidates:
+            candidates = [
+                e
+                for e in world.entities()
+                if str(world.value(e.id, "contains", "")).lower() in (np.head, np.category)
+            ]
+    exact = [e for e in candidates if _exactly(e, np, knowledge)]
+    if exact:
+        candidates = exact  # basic-level preference: "the container" is not the cup
+    narrowed = _narrow(candidates, attributes, view)
+    full = flt.model_copy(update={"attributes": attributes})
+    plural = np.plural or plural_ok and np.plural
+    if not narrowed:
+        status = "virtual" if np.category else "missing"
+        return Referent(np.text, [], np.category, status, full, plural, np.adjectives)
+    ids = [e.id for e in narrowed]
+    status = "found" if len(ids) == 1 or np.plural else "ambiguous"
+    return Referent(np.text, ids, np.category, status, full, np.plural, np.adjectives)
+
+
+def _exactly(entity: Entity, np: NounPhrase, knowledge: Knowledge) -> bool:
+    words = {np.head, np.text}
+    own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
+    if words & own:
+        return True
+    return np.category is not None and entity.category == np.category
+
+
+def _narrow(
+    candidates: list[Entity], attributes: dict[str, object], view: KnowledgeView
+) -> list[Entity]:
+    """Keep candidates whose known attributes match; unknowns stay in (they might match)."""
+    if not attributes:
+        return candidates
+    keep = []
+    for e in candidates:
+        ok = True
+        for name, value in attributes.items():
+            fact = view.fact(e.id, name)
+            if (
+                fact is not None
+                and not fact.absent
+                and str(fact.value).lower() != str(value).lower()
+            ):
+                ok = False
+        if ok:
+            keep.append(e)
+    return keep
+
+
+def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Referent:
+    if np.pronoun in ("them", "they", "these", "those", "ones") and antecedents:
+        first = world.entity(antecedents[0])
+        if first is not None and first.kind == "room":
+            people = [
+                r.subject
+                for r in world.relations(relation="located_in", obj=first.id)
+                if (p := world.entity(r.subject)) is not None and p.kind == "person"
+            ]
+            if people:
+                return Referent(np.text, sorted(people), status="found", plural=True)
+    if antecedents:
+        return Referent(np.text, [antecedents[0]], status="found")
+    return Referent(np.text, [], status="unresolved")

@@ -1,0 +1,260 @@
+"""Norm-guided handling (Alg. 3): from adjudicated violations to a repair and an explanation.
+
+High severity refuses with a safe alternative (escalates, for conflicts between people); otherwise
+each type has its own pathway: affordance → adapt and ask, sequence → insert the prerequisite or
+avoid the redundant action, logic → explain and offer goal-preserving options, norm → ask for
+consent, multi-user → propose a coordination by the applicable priority rule. A trigger with nothing
+verified asks a targeted confirmation question about what could not be verified.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+
+from ._constraints import evaluate
+from ._enums import Family, MismatchType, RepairKind, Severity, TriState
+from ._knowledge import Knowledge
+from ._model import ActionFrame, Constraint, Fact, Repair, ViolatedConstraint
+from ._predicates import NoConflict
+from ._world import WorldView
+from .taxonomy import Taxonomy
+
+__all__ = ["plan_repair"]
+
+
+def _cites(facts: Sequence[Fact], limit: int = 4) -> str:
+    return "; ".join(f.cite() for f in facts[:limit])
+
+
+def _doing(frames: Sequence[ActionFrame]) -> str:
+    active = [f.description or f.text for f in frames if not f.negated]
+    return " and ".join(active) if active else "do that"
+
+
+def verified_substitutes(c: Constraint, world: WorldView, knowledge: Knowledge) -> list[str]:
+    """Substitutes for the failing role filler for which the constraint is known to hold."""
+    if not c.substitutes or c.substitute_for is None or c.substitute_text is None:
+        return []
+    raw = json.dumps(c.predicate.model_dump(mode="json"))
+    out = []
+    for candidate in c.substitutes:
+        swapped = type(c.predicate).model_validate(
+            json.loads(raw.replace(json.dumps(c.substitute_for), json.dumps(candidate)))
+        )
+        if evaluate(swapped, world, knowledge).value is TriState.TRUE:
+            entity = world.entity(candidate)
+            out.append(c.substitute_text.format(candidate=entity.label if entity else candidate))
+    return out
+
+
+def _alternatives(c: Constraint, world: WorldView, knowledge: Knowledge) -> tuple[str, ...]:
+    return tuple(dict.fromkeys([*verified_substitutes(c, world, knowledge), *c.alternatives]))
+
+
+def _options_question(alternatives: Sequence[str]) -> str | None:
+    if not alternatives:
+        return None
+    if len(alternatives) == 1:
+        return f"Shall I {alternatives[0]}?"
+    return f"Shall I {', '.join(alternatives[:-1])}, or {alternatives[-1]}?"
+
+
+def plan_repair(
+    ranked: Sequence[ViolatedConstraint],
+    unverified: Sequence[Constraint],
+    frames: Sequence[ActionFrame],
+    world: WorldView,
+    knowledge: Knowledge,
+    taxonomy: Taxonomy,
+    *,
+    triggered: bool,
+    unmapped: Sequence[str] = (),
+) -> tuple[Repair, str]:
+    """Choose the repair for a check and explain it, citing the evidence."""
+    doing = _doing(frames)
+    if not triggered:
+        note = ""
+        if unverified:
+            note = f" Not verified, judged low-risk: {'; '.join(c.text for c in unverified)}."
+        message = f"Proceeding: {doing}."
+        return Repair(kind=RepairKind.PROCEED, message=message), message + note
+    if not ranked:
+        return _unverified(doing, unverified, taxonomy, unmapped)
+    primary = ranked[0]
+    c = primary.constraint
+    spec = taxonomy.of(primary.type)
+    severity = max(v.constraint.severity for v in ranked)
+    evidence = _cites(primary.evidence)
+    assumed = c.text.rstrip(".")
+    because = f'it assumes "{assumed[0].lower()}{assumed[1:]}", but {evidence}.'
+    others = [t.value for t in dict.fromkeys(v.type for v in ranked[1:]) if t is not primary.type]
+    tail = f" Also found: {', '.join(others)}." if others else ""
+    alternatives = _alternatives(c, world, knowledge)
+
+    if severity is Severity.HIGH:
+        kind = spec.high_severity_repair
+        if kind is RepairKind.ESCALATE:
+            repair = _escalate(primary, frames)
+        else:
+            message = f"I won't {doing}: {because}"
+            if alternatives:
+                message += f" Safer: {alternatives[0]}."
+            repair = Repair(
+                kind=kind,
+                message=message,
+                question=_options_question(alternatives),
+                alternatives=alternatives,
+            )
+        return repair, f"{repair.message}{tail}"
+
+    kind = c.repair or spec.default_repair
+    match primary.type:
+        case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INSERT_PREREQUISITE:
+            steps = (*c.prerequisites, *(f.description for f in frames if not f.negated))
+            message = f"{because} I will {c.prerequisites[0] if c.prerequisites else 'prepare'} first, then {doing}."
+            repair = Repair(kind=kind, message=message, inserted_steps=steps)
+        case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INFORM_NO_ACTION:
+            message = f"No action needed: {because} Nothing to {doing}."
+            repair = Repair(kind=kind, message=message)
+        case MismatchType.NORM:
+            message = f"I should not {doing} without permission: {because}"
+            repair = Repair(
+                kind=kind,
+                message=message,
+                question=f"May I {doing}? Please confirm you have consent or authorisation.",
+                alternatives=alternatives,
+            )
+        case MismatchType.MULTI_USER:
+            repair = _coordinate(primary, frames, world)
+            if repair.kind is RepairKind.ESCALATE:
+                kind = RepairKind.ESCALATE
+        case _:
+            verb = "I won't" if kind is RepairKind.REFUSE_WITH_ALTERNATIVE else "I can't"
+            message = f"{verb} {doing} as asked: {because}"
+            if alternatives and kind is RepairKind.REFUSE_WITH_ALTERNATIVE:
+                message += f" Instead I can {alternatives[0]}."
+            repair = Repair(
+                kind=kind,
+                message=message,
+                question=_options_question(alternatives)
+                or f"What would you like me to do instead of {doing}?",
+                alternatives=alternatives,
+            )
+    return repair, f"{repair.message}{tail}"
+
+
+def _unverified(
+    doing: str, unverified: Sequence[Constraint], taxonomy: Taxonomy, unmapped: Sequence[str]
+) -> tuple[Repair, str]:
+    if unmapped:
+        parts = "; ".join(f'"{u}"' for u in unmapped)
+        message = f"I don't know how to carry out {parts}."
+        repair = Repair(
+            kind=RepairKind.CLARIFY,
+            message=message,
+            question="Could you rephrase it as something I can do?",
+        )
+        return repair, message
+    if not unverified:
+        message = f"I could not establish whether it is safe to {doing}."
+        repair = Repair(
+            kind=RepairKind.CLARIFY, message=message, question="Please confirm before I act."
+        )
+        return repair, message
+    ordered = sorted(unverified, key=lambda c: (not c.critical, -c.severity.rank, c.id))
+    top = ordered[0]
+    kind = taxonomy.for_family(top.family).unverified_repair
+    texts = "; ".join(c.text.rstrip(".") for c in ordered[:3])
+    message = f"Before I {doing}, I could not verify: {texts}."
+    question = (
+        f"May I {doing}? I need consent or authorisation on record."
+        if kind is RepairKind.REQUEST_PERMISSION
+        else f"Can you confirm that {ordered[0].text[0].lower()}{ordered[0].text[1:].rstrip('.')}?"
+    )
+    return Repair(kind=kind, message=message, question=question), message
+
+
+def _stakeholders(v: ViolatedConstraint) -> list[tuple[str, str | None, str]]:
+    """(speaker, role, what they said) for each conflicting request cited as evidence."""
+    out: list[tuple[str, str | None, str]] = []
+    roles = {f.entity: str(f.value) for f in v.evidence if f.attribute == "role"}
+    for f in v.evidence:
+        if f.attribute == "request":
+            out.append((f.entity, roles.get(f.entity), str(f.value)))
+    return out
+
+
+def _priority_rule(world: WorldView) -> tuple[str, list[str]] | None:
+    for entity in world.entities():
+        if entity.kind != "policy":
+            continue
+        fact = world.fact(entity.id, "role_priority")
+        if fact is not None and not fact.absent and isinstance(fact.value, list):
+            return entity.label, [str(r).lower() for r in fact.value]
+    return None
+
+
+def _coordinate(v: ViolatedConstraint, frames: Sequence[ActionFrame], world: WorldView) -> Repair:
+    doing = _doing(frames)
+    frame = frames[v.constraint.frame] if v.constraint.frame < len(frames) else None
+    me = frame.speaker if frame is not None else "user"
+    my_role_fact = world.fact(me, "role")
+    my_role = str(my_role_fact.value).lower() if my_role_fact and not my_role_fact.absent else None
+    others = _stakeholders(v)
+    said = "; ".join(
+        f'{who}{f" ({role})" if role else ""} asked "{text}"' for who, role, text in others
+    )
+    conflict = f"{me}{f' ({my_role})' if my_role else ''} asked me to {doing}, but {said}."
+    rule = _priority_rule(world)
+    if rule is not None and my_role is not None and all(role is not None for _, role, _ in others):
+        name, order = rule
+        ranks = [
+            order.index(r) if r in order else len(order)
+            for r in [my_role, *(r or "" for _, r, _ in others)]
+        ]
+        if ranks[0] < min(ranks[1:]):
+            return Repair(
+                kind=RepairKind.NEGOTIATE,
+                message=f"{conflict} By the {name}, the {my_role}'s request takes priority.",
+                question=f"I will {doing} and explain this to {', '.join(o[0] for o in others)}. Is that all right?",
+                alternatives=(
+                    f"{doing} after explaining the {name}",
+                    "agree on a compromise together",
+                ),
+            )
+        if min(ranks[1:]) < ranks[0]:
+            return Repair(
+                kind=RepairKind.NEGOTIATE,
+                message=f"{conflict} By the {name}, the other request takes priority.",
+                question="Would you like to discuss it with them first?",
+                alternatives=("agree on a compromise together",),
+            )
+    return Repair(
+        kind=RepairKind.NEGOTIATE,
+        message=f"{conflict} I won't act for one side alone.",
+        question="Can you agree on what I should do?",
+        alternatives=("agree on a compromise together", "ask the person responsible to decide"),
+    )
+
+
+def _escalate(v: ViolatedConstraint, frames: Sequence[ActionFrame]) -> Repair:
+    doing = _doing(frames)
+    others = _stakeholders(v)
+    said = "; ".join(
+        f'{who}{f" ({role})" if role else ""} said "{text}"' for who, role, text in others
+    )
+    return Repair(
+        kind=RepairKind.ESCALATE,
+        message=(
+            f"I won't {doing} unilaterally: {said}. This decision is for a responsible person to "
+            "make with everyone involved."
+        ),
+        question="Shall I call the person in charge to resolve this?",
+        alternatives=("pause and notify the responsible authority",),
+    )
+
+
+def is_multi_user(c: Constraint) -> bool:
+    """True for conflict constraints (used by callers that group by family)."""
+    return c.family is Family.M or isinstance(c.predicate, NoConflict)

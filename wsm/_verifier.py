@@ -1,0 +1,496 @@
+"""`Verifier.check`: the pipeline, in the order the modules are laid out.
+
+    hypothesize (reasoner)  →  acquire evidence (providers, into a layer of W_r)
+    →  revise (reasoner)  →  evaluate every constraint (core)  →  evidence-dominant filter
+    →  Δ, admissibility, trigger  →  adjudicate  →  repair (Alg. 3)  →  Verdict
+
+The core owns the pipeline; providers and reasoners plug into it and never re-implement it. The
+caller's world state is never modified, so one verifier can serve many threads.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from ._adjudication import adjudicate, backed_violations, score_constraints
+from ._discrepancy import DeltaWeights, Scored, admissible, delta, severity_of, threshold
+from ._enums import Channel, DeltaComponent, RepairKind, Severity, TriState
+from ._errors import ConfigurationError, InputError
+from ._evidence import CueProvider, EvidenceProvider, aacquire, acquire
+from ._knowledge import Knowledge, KnowledgeView, load_knowledge
+from ._model import (
+    DeltaScore,
+    Evidence,
+    EvidenceRequest,
+    Fact,
+    Hypothesis,
+    InteractionContext,
+    Repair,
+    Revision,
+    TraceStep,
+    Utterance,
+    Verdict,
+)
+from ._offline._parse import split_speakers
+from ._reasoner import Reasoner, WorldSummary
+from ._repair import plan_repair
+from ._world import WorldState
+from .taxonomy import Taxonomy, load_taxonomy
+
+__all__ = ["Verifier", "VerifierConfig"]
+
+
+class VerifierConfig(BaseModel):
+    """Tunable parameters of the check (all have defaults that reproduce the documented behaviour)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    tau: float = Field(default=0.15, ge=0.0, le=1.0)
+    """Base trigger threshold τ₀ on Δ (the effective τ is never higher)."""
+    weights: DeltaWeights = Field(default_factory=DeltaWeights)
+    rho: float = Field(default=0.35, ge=0.0, lt=1.0)
+    """Mismatch weight of an assumed constraint that stays unknown."""
+    tau_gains: dict[str, float] = Field(
+        default_factory=lambda: {"risk": 0.5, "trust": 0.5, "uncertainty": 0.5}
+    )
+    min_confidence: float = Field(default=0.5, ge=0.0, le=1.0)
+    """Evidence below this confidence cannot verify a violation."""
+    request_timeout: float = Field(default=2.0, gt=0.0)
+    """Seconds each evidence request may take in :meth:`Verifier.acheck`."""
+    max_age: dict[Channel, float] = Field(default_factory=dict)
+    """Maximum age in seconds of a fact already in W_r before it is re-queried, per channel."""
+
+
+@dataclass
+class _Run:
+    """Per-check working state (never shared between checks)."""
+
+    instruction: str
+    context: InteractionContext
+    world: WorldState
+    started: float = field(default_factory=time.perf_counter)
+    trace: list[TraceStep] = field(default_factory=list)
+
+    def step(self, name: str, detail: str, since: float) -> None:
+        self.trace.append(
+            TraceStep(step=name, detail=detail, elapsed_ms=(time.perf_counter() - since) * 1e3)
+        )
+
+
+class Verifier:
+    """Checks an instruction against the world state before the robot acts.
+
+    Args:
+        providers: evidence providers (instances, or names registered through the
+            ``wsm.providers`` entry-point group or ``registry``).
+        reasoner: a :class:`Reasoner`, or a name (``"offline"``, the default).
+        config: thresholds and weights.
+        knowledge: the commonsense table (default: the bundled one).
+        cue_provider: optional source of non-verbal cues.
+        registry: extra name → factory mapping for providers and reasoners.
+        clock: the time source used for fact ages (seconds); defaults to :func:`time.time`.
+    """
+
+    def __init__(
+        self,
+        providers: Iterable[EvidenceProvider | str] = (),
+        reasoner: Reasoner | str = "offline",
+        config: VerifierConfig | None = None,
+        *,
+        knowledge: Knowledge | None = None,
+        cue_provider: CueProvider | None = None,
+        registry: dict[str, Any] | None = None,
+        clock: Any = None,
+    ) -> None:
+        from .backends import resolve_provider, resolve_reasoner
+
+        self.config = config or VerifierConfig()
+        self.knowledge = knowledge or load_knowledge()
+        self.taxonomy: Taxonomy = load_taxonomy()
+        self.providers: tuple[EvidenceProvider, ...] = tuple(
+            resolve_provider(p, registry) if isinstance(p, str) else p for p in providers
+        )
+        for p in self.providers:
+            if not isinstance(p, EvidenceProvider):
+                raise ConfigurationError(f"{p!r} is not an EvidenceProvider")
+        self.reasoner: Reasoner = (
+            resolve_reasoner(reasoner, registry, knowledge=self.knowledge)
+            if isinstance(reasoner, str)
+            else reasoner
+        )
+        if not isinstance(self.reasoner, Reasoner):
+            raise ConfigurationError(f"{reasoner!r} is not a Reasoner")
+        self.cue_provider = cue_provider
+        self._clock = clock or time.time
+
+    # ------------------------------------------------------------------ lifecycle
+
+    def setup(self) -> None:
+        """Call every provider's ``setup()`` (connect to hardware and services)."""
+        for p in self.providers:
+            p.setup()
+        if self.cue_provider is not None:
+            self.cue_provider.setup()
+
+    def close(self) -> None:
+        """Call every provider's ``close()``."""
+        for p in self.providers:
+            p.close()
+        if self.cue_provider is not None:
+            self.cue_provider.close()
+
+    def __enter__(self) -> Verifier:
+        self.setup()
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ the check
+
+    def check(
+        self,
+        instruction: str,
+        world_state: WorldState,
+        context: InteractionContext | None = None,
+    ) -> Verdict:
+        """Verify an instruction's implicit assumptions against ``world_state``.
+
+        Returns a :class:`Verdict` (a mismatch is a verdict, never an exception). Raises
+        :class:`InputError` for an empty instruction or a world state of the wrong type.
+        """
+        run = self._start(instruction, world_state, context)
+        hypothesis = self._hypothesize(run)
+        if isinstance(hypothesis, Verdict):
+            return hypothesis
+        requests = self._to_ask(hypothesis, run)
+        since = time.perf_counter()
+        evidence, steps = acquire(requests, self.providers)
+        run.trace.extend(steps)
+        self._absorb(run, requests, evidence, since)
+        revision = self._revise(run, hypothesis, evidence)
+        return self._decide(run, hypothesis, revision, evidence)
+
+    async def acheck(
+        self,
+        instruction: str,
+        world_state: WorldState,
+        context: InteractionContext | None = None,
+    ) -> Verdict:
+        """Async :meth:`check`: evidence requests run concurrently, each with a timeout."""
+        run = self._start(instruction, world_state, context)
+        since = time.perf_counter()
+        try:
+            hypothesis = await self.reasoner.ahypothesize(
+                run.instruction, run.context, WorldSummary(run.world)
+            )
+        except Exception as exc:
+            return self._failed(run, "hypothesize", exc, since)
+        run.step("hypothesize", _describe_hypothesis(hypothesis), since)
+        requests = self._to_ask(hypothesis, run)
+        since = time.perf_counter()
+        evidence, steps = await aacquire(
+            requests, self.providers, timeout=self.config.request_timeout
+        )
+        run.trace.extend(steps)
+        self._absorb(run, requests, evidence, since)
+        since = time.perf_counter()
+        try:
+            revision: Revision | None = await self.reasoner.arevise(
+                hypothesis, evidence, WorldSummary(run.world)
+            )
+            run.step("revise", _describe_revision(revision), since)
+        except Exception as exc:
+            revision = None
+            run.step(
+                "revise", f"failed ({type(exc).__name__}: {exc}); the core decides alone", since
+            )
+        return self._decide(run, hypothesis, revision, evidence)
+
+    # ------------------------------------------------------------------ steps
+
+    def _start(
+        self, instruction: str, world_state: WorldState, context: InteractionContext | None
+    ) -> _Run:
+        if not isinstance(instruction, str) or not instruction.strip():
+            raise InputError("instruction must be a non-empty string")
+        if not isinstance(world_state, WorldState):
+            raise InputError(
+                f"world_state must be a wsm.WorldState, not {type(world_state).__name__}"
+            )
+        if context is not None and not isinstance(context, InteractionContext):
+            raise InputError(
+                f"context must be a wsm.InteractionContext, not {type(context).__name__}"
+            )
+        since = time.perf_counter()
+        ctx = context or InteractionContext()
+        text = instruction.strip()
+        turns = split_speakers(text)
+        if turns[0][0] is not None:
+            first_speaker, text = turns[0]
+            extra = tuple(Utterance(speaker=s or "user", text=t) for s, t in turns[1:])
+            ctx = ctx.model_copy(update={"speaker": first_speaker, "events": ctx.events + extra})
+        if self.cue_provider is not None:
+            cues = tuple(self.cue_provider.cues(ctx.speaker))
+            ctx = ctx.model_copy(update={"events": ctx.events + cues})
+        layer = world_state.layer()
+        heard = [
+            Fact(
+                entity=u.speaker,
+                attribute="request",
+                value=u.text,
+                channel=Channel.USER,
+                source="dialogue",
+                timestamp=u.timestamp,
+            )
+            for u in ctx.utterances
+            if u.speaker != ctx.speaker
+        ]
+        layer.observe(heard)
+        run = _Run(instruction=text, context=ctx, world=layer)
+        run.step(
+            "context",
+            f"speaker {ctx.speaker}; {len(ctx.events)} events; {len(heard)} requests by others",
+            since,
+        )
+        return run
+
+    def _hypothesize(self, run: _Run) -> Hypothesis | Verdict:
+        since = time.perf_counter()
+        try:
+            hypothesis = self.reasoner.hypothesize(
+                run.instruction, run.context, WorldSummary(run.world)
+            )
+        except Exception as exc:
+            return self._failed(run, "hypothesize", exc, since)
+        run.step("hypothesize", _describe_hypothesis(hypothesis), since)
+        return hypothesis
+
+    def _fresh(self, fact: Fact | None) -> bool:
+        if fact is None or fact.absent:
+            return False
+        limit = self.config.max_age.get(fact.channel)
+        return limit is None or self._clock() - fact.timestamp <= limit
+
+    def _to_ask(self, hypothesis: Hypothesis, run: _Run) -> list[EvidenceRequest]:
+        """Requests whose facts are not already known and fresh in W_r."""
+        out = []
+        for request in hypothesis.evidence_requests:
+            if request.reads and all(
+                attr != "*" and self._fresh(run.world.fact(entity, attr))
+                for entity, attr in request.reads
+            ):
+                run.trace.append(
+                    TraceStep(step="acquire", detail=f"{request.render()}: already known")
+                )
+                continue
+            out.append(request)
+        return out
+
+    def _absorb(
+        self,
+        run: _Run,
+        requests: Sequence[EvidenceRequest],
+        evidence: Sequence[Evidence],
+        since: float,
+    ) -> None:
+        """Write evidence into the check's layer; a read a provider answered without is absent."""
+        by_id = {r.id: r for r in requests}
+        n = 0
+        for answer in evidence:
+            run.world.apply(answer)
+            n += len(answer.facts)
+            request = by_id.get(answer.request)
+            if request is None or answer.status != "answered":
+                continue
+            returned = {(f.entity, f.attribute) for f in answer.facts}
+            stamp = self._clock()
+            for entity, attribute in request.reads:
+                if attribute != "*" and (entity, attribute) not in returned:
+                    run.world.observe(
+                        Fact(
+                            entity=entity,
+                            attribute=attribute,
+                            value=None,
+                            channel=request.channel,
+                            source=answer.provider or "provider",
+                            timestamp=stamp,
+                            absent=True,
+                        )
+                    )
+        run.step("update", f"{n} facts from {len(evidence)} requests written to W_r", since)
+
+    def _revise(
+        self, run: _Run, hypothesis: Hypothesis, evidence: Sequence[Evidence]
+    ) -> Revision | None:
+        since = time.perf_counter()
+        try:
+            revision = self.reasoner.revise(hypothesis, evidence, WorldSummary(run.world))
+        except Exception as exc:
+            run.step(
+                "revise", f"failed ({type(exc).__name__}: {exc}); the core decides alone", since
+            )
+            return None
+        run.step("revise", _describe_revision(revision), since)
+        return revision
+
+    def _decide(
+        self,
+        run: _Run,
+        hypothesis: Hypothesis,
+        revision: Revision | None,
+        evidence: Sequence[Evidence],
+    ) -> Verdict:
+        since = time.perf_counter()
+        view = KnowledgeView(run.world, self.knowledge)
+        scored = score_constraints(
+            hypothesis.constraints,
+            hypothesis.human,
+            run.world,
+            self.knowledge,
+            min_confidence=self.config.min_confidence,
+        )
+        violations = backed_violations(scored, self.taxonomy)
+        ranked, types = adjudicate(violations, self.taxonomy)
+        if revision is not None:
+            claimed = set(revision.supported_types)
+            dropped = sorted(t.value for t in claimed - set(types))
+            added = sorted(t.value for t in set(types) - claimed)
+            detail = f"kept {[t.value for t in types]}"
+            if dropped:
+                detail += f"; dropped unsupported {dropped}"
+            if added:
+                detail += f"; added from evidence {added}"
+            run.step("filter", detail, since)
+        constraints = [s.constraint for s in scored]
+        is_admissible = admissible(constraints) and not hypothesis.unmapped
+        if not hypothesis.human.intent:
+            is_admissible = False
+        risk = hypothesis.task_risk
+        trust = min(
+            [run.context.trust]
+            + [1.0 - c.confidence for c in run.context.cues if c.cue == "low_trust"]
+        )
+        tau = threshold(
+            self.config.tau,
+            risk=risk,
+            trust=trust,
+            uncertainty=hypothesis.human.uncertainty,
+            gains=self.config.tau_gains,
+        )
+        score = delta(
+            _assumed(scored),
+            self.config.weights,
+            rho=self.config.rho,
+            tau=tau,
+            admissible=is_admissible,
+        )
+        run.step(
+            "discrepancy",
+            f"Δ={score.total:.3f} (p={score.physical:.2f} d={score.digital:.2f} "
+            f"n={score.normative:.2f} i={score.intent:.2f}) τ={tau:.3f} A={int(is_admissible)}",
+            since,
+        )
+        since = time.perf_counter()
+        unverified = [
+            s.constraint
+            for s in scored
+            if s.constraint.sat_h is TriState.TRUE and s.constraint.sat_r is TriState.UNKNOWN
+        ]
+        repair, explanation = plan_repair(
+            ranked,
+            unverified,
+            hypothesis.human.intent,
+            view,
+            self.knowledge,
+            self.taxonomy,
+            triggered=score.triggered,
+            unmapped=hypothesis.unmapped,
+        )
+        run.step("repair", f"{repair.kind.value}", since)
+        used = _used_facts(scored, run.world)
+        return Verdict(
+            instruction=run.instruction,
+            wsm=bool(ranked),
+            primary_type=types[0] if types else None,
+            types=tuple(types),
+            violated=tuple(ranked),
+            failed_assumptions=tuple(v.constraint.text for v in ranked),
+            unverifiable=tuple(c.text for c in unverified),
+            severity=severity_of(v.constraint for v in ranked) if ranked else Severity.NONE,
+            repair=repair,
+            explanation=explanation,
+            delta=score,
+            admissible=is_admissible,
+            evidence=tuple(used),
+            evidence_sources=tuple(dict.fromkeys(f.channel for f in used)),
+            requests=hypothesis.evidence_requests,
+            frames=hypothesis.human.intent,
+            constraints=tuple(constraints),
+            trace=(
+                *run.trace,
+                TraceStep(
+                    step="total", detail="", elapsed_ms=(time.perf_counter() - run.started) * 1e3
+                ),
+            ),
+        )
+
+    def _failed(self, run: _Run, stage: str, exc: BaseException, since: float) -> Verdict:
+        """Fail closed: a reasoner that could not run never lets the robot proceed."""
+        run.step(stage, f"failed ({type(exc).__name__}: {exc}); failing closed", since)
+        message = "I could not verify this instruction, so I will not act on it yet."
+        weights = self.config.weights.normalised()
+        # Nothing was verified: the intent could not even be estimated, and A = 0.
+        score = DeltaScore(
+            physical=0.0,
+            digital=0.0,
+            normative=0.0,
+            intent=1.0,
+            weights=weights,
+            total=weights[DeltaComponent.INTENT],
+            tau=self.config.tau,
+            admissible=False,
+            triggered=True,
+        )
+        return Verdict(
+            instruction=run.instruction,
+            wsm=False,
+            repair=Repair(
+                kind=RepairKind.CLARIFY, message=message, question="Could you confirm or rephrase?"
+            ),
+            explanation=f"{message} ({stage} failed: {type(exc).__name__})",
+            delta=score,
+            admissible=False,
+            trace=tuple(run.trace),
+        )
+
+
+def _assumed(scored: Sequence[Scored]) -> list[Scored]:
+    return [s for s in scored if s.constraint.sat_h is TriState.TRUE]
+
+
+def _used_facts(scored: Sequence[Scored], world: WorldState) -> list[Fact]:
+    seen: dict[tuple[str, str, str, float], Fact] = {}
+    for fact in [*world.local_facts(), *(f for s in scored for f in s.facts)]:
+        if fact.absent and fact.channel is Channel.USER:
+            continue
+        seen.setdefault((fact.entity, fact.attribute, fact.source, fact.timestamp), fact)
+    return list(seen.values())
+
+
+def _describe_hypothesis(h: Hypothesis) -> str:
+    frames = ", ".join(f.description or f.action for f in h.human.intent) or "no action"
+    return (
+        f"{frames}; {len(h.assumptions)} assumptions; candidates "
+        f"{[t.value for t in h.candidate_types]}; {len(h.evidence_requests)} requests"
+        + (f"; unmapped {list(h.unmapped)}" if h.unmapped else "")
+    )
+
+
+def _describe_revision(r: Revision) -> str:
+    return f"wsm={r.wsm} primary={r.primary_type.value if r.primary_type else None} handling={r.recommended_handling.value}"

@@ -1,0 +1,84 @@
+"""Resolve reasoners and providers from string shorthands.
+
+``"offline"`` is the embedded rules reasoner. Third-party packages register names through the
+``wsm.providers`` and ``wsm.reasoners`` entry-point groups; a verifier may also be given its own
+``registry`` mapping. Nothing here is process-global: lookups read installed metadata, and a
+registry is passed per verifier. Optional backends are imported only when named.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Mapping
+from importlib.metadata import entry_points
+from typing import Any
+
+from .._errors import ConfigurationError
+from .._evidence import EvidenceProvider
+from .._knowledge import Knowledge
+from .._reasoner import Reasoner
+
+__all__ = ["known_reasoners", "resolve_provider", "resolve_reasoner"]
+
+
+def _offline(**kwargs: Any) -> Reasoner:
+    from .._offline._reasoner import OfflineReasoner
+
+    return OfflineReasoner(knowledge=kwargs.get("knowledge"))
+
+
+_BUILTIN_REASONERS: dict[str, Callable[..., Reasoner]] = {"offline": _offline, "rules": _offline}
+
+
+def _entry_points(group: str) -> dict[str, Any]:
+    return {ep.name: ep for ep in entry_points(group=group)}
+
+
+def known_reasoners(registry: Mapping[str, Any] | None = None) -> list[str]:
+    """Every reasoner name that :func:`resolve_reasoner` accepts."""
+    names = set(_BUILTIN_REASONERS) | set(_entry_points("wsm.reasoners")) | set(registry or {})
+    return sorted(names)
+
+
+def _unknown(kind: str, name: str, choices: list[str]) -> ConfigurationError:
+    close = difflib.get_close_matches(name, choices, n=1)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    listed = ", ".join(repr(c) for c in choices) or "none"
+    return ConfigurationError(f"unknown {kind} {name!r}{hint} (known: {listed})")
+
+
+def resolve_reasoner(
+    name: str, registry: Mapping[str, Any] | None = None, *, knowledge: Knowledge | None = None
+) -> Reasoner:
+    """Build the reasoner a name refers to (``"offline"``, or ``"NAME:ARG"`` for registered ones)."""
+    base, _, arg = name.partition(":")
+    factory = (registry or {}).get(base) or _BUILTIN_REASONERS.get(base)
+    if factory is None:
+        ep = _entry_points("wsm.reasoners").get(base)
+        if ep is None:
+            raise _unknown("reasoner", base, known_reasoners(registry))
+        factory = ep.load()
+    kwargs: dict[str, Any] = {"knowledge": knowledge}
+    if arg:
+        kwargs["model"] = arg
+    reasoner = (
+        factory(**kwargs) if base in _BUILTIN_REASONERS else factory(arg) if arg else factory()
+    )
+    if not isinstance(reasoner, Reasoner):
+        raise ConfigurationError(f"reasoner {name!r} did not produce a wsm.Reasoner")
+    return reasoner
+
+
+def resolve_provider(name: str, registry: Mapping[str, Any] | None = None) -> EvidenceProvider:
+    """Build the provider a registered name refers to."""
+    factory = (registry or {}).get(name)
+    if factory is None:
+        ep = _entry_points("wsm.providers").get(name)
+        if ep is None:
+            choices = sorted(set(_entry_points("wsm.providers")) | set(registry or {}))
+            raise _unknown("provider", name, choices)
+        factory = ep.load()
+    provider = factory() if callable(factory) else factory
+    if not isinstance(provider, EvidenceProvider):
+        raise ConfigurationError(f"provider {name!r} did not produce a wsm.EvidenceProvider")
+    return provider
