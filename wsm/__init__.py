@@ -66,7 +66,7 @@ from ._model import (
 from ._offline._library import ActionLibrary, load_library
 from ._offline._reasoner import OfflineReasoner
 from ._reasoner import Reasoner, WorldSummary
-from ._scene import LoadedScene, Scene, bundled_scenes, load_scene
+from ._scene import LoadedScene, Scene, bundled_scenes, load_scene, scene_from_dict
 from ._verifier import Verifier, VerifierConfig
 from ._world import WorldSnapshot, WorldState
 from .taxonomy import load_taxonomy
@@ -135,4 +135,5 @@ __all__ = [
     "load_library",
     "load_scene",
     "load_taxonomy",
+    "scene_from_dict",
 ]

@@ -171,13 +171,16 @@ def threshold(
 ) -> float:
     """The adaptive threshold τ; never above ``base``."""
     g = {"risk": 0.5, "trust": 0.5, "uncertainty": 0.5, **(gains or {})}
-    clamp = lambda x: min(1.0, max(0.0, x))  # noqa: E731
     return (
         base
-        * (1.0 - g["risk"] * clamp(risk))
-        * (1.0 - g["trust"] * (1.0 - clamp(trust)))
-        * (1.0 - g["uncertainty"] * clamp(uncertainty))
+        * (1.0 - _clamp(g["risk"]) * _clamp(risk))
+        * (1.0 - _clamp(g["trust"]) * (1.0 - _clamp(trust)))
+        * (1.0 - _clamp(g["uncertainty"]) * _clamp(uncertainty))
     )
+
+
+def _clamp(x: float) -> float:
+    return min(1.0, max(0.0, x))
 
 
 def triggered(total: float, tau: float, is_admissible: bool) -> bool:

@@ -24,8 +24,8 @@ __all__ = [
     "PerceptionProvider",
     "PolicyProvider",
     "StakeholderProvider",
-    "acquire",
     "aacquire",
+    "acquire",
 ]
 
 
@@ -45,7 +45,7 @@ class EvidenceProvider(ABC):
         return type(self).__name__
 
     def setup(self) -> None:  # noqa: B027 - optional hook, empty on purpose
-        """Called once by :meth:`wsm.Verifier.setup` before the first check. Open connections here."""
+        """Called once by :meth:`wsm.Verifier.setup` before the first check; connect here."""
 
     def close(self) -> None:  # noqa: B027 - optional hook, empty on purpose
         """Called by :meth:`wsm.Verifier.close`. Release connections here."""

@@ -99,7 +99,7 @@ class Entity(_Frozen):
 
     id: str
     kind: str = "object"
-    """Coarse kind: ``object``, ``device``, ``room``, ``person``, ``policy``, ``robot``, ``substance``."""
+    """Coarse kind: ``object``, ``device``, ``room``, ``person``, ``policy``, ``robot``, ..."""
     category: str = ""
     """Category from the lexicon (``cup``, ``light``, ``window``); defaults to the id."""
     name: str = ""
@@ -204,7 +204,7 @@ class ActionFrame(_Frozen):
     text: str
     speaker: str = "user"
     roles: dict[str, str] = Field(default_factory=dict)
-    """Role → entity id (``theme``, ``destination``, ``instrument``, ``beneficiary``, ``device``)."""
+    """Role → entity id (``theme``, ``destination``, ``instrument``, ``beneficiary``, ...)."""
     nouns: dict[str, str] = Field(default_factory=dict)
     """Role → the words the instruction used for it."""
     negated: bool = False
@@ -248,7 +248,7 @@ class Constraint(_Frozen):
     predicate: Predicate
     severity: Severity = Severity.MEDIUM
     presupposed: bool = True
-    """The instruction itself takes φ for granted, so ``sat_h = 1`` unless ``W_h`` says otherwise."""
+    """The instruction takes φ for granted, so ``sat_h = 1`` unless ``W_h`` says otherwise."""
     critical: bool = False
     """A safety or norm condition: admissibility needs it verified, never assumed."""
     frame: int = 0
@@ -398,7 +398,7 @@ class Verdict(_Frozen):
 
     instruction: str
     wsm: bool
-    """A world-state mismatch is verified: some φ has ``sat_h = 1`` and ``sat_r = 0`` on evidence."""
+    """A mismatch is verified: some φ has ``sat_h = 1`` and ``sat_r = 0`` on evidence."""
     primary_type: MismatchType | None = None
     types: tuple[MismatchType, ...] = ()
     """Every type with an evidence-backed violation, in precedence order."""

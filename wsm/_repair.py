@@ -16,7 +16,7 @@ from ._constraints import evaluate
 from ._enums import Family, MismatchType, RepairKind, Severity, TriState
 from ._knowledge import Knowledge
 from ._model import ActionFrame, Constraint, Fact, Repair, ViolatedConstraint
-from ._predicates import NoConflict
+from ._predicates import Exists, NoConflict
 from ._world import WorldView
 from .taxonomy import Taxonomy
 
@@ -106,13 +106,14 @@ def plan_repair(
                 question=_options_question(alternatives),
                 alternatives=alternatives,
             )
-        return repair, f"{repair.message}{tail}"
+        return repair, _explain(repair, evidence, tail)
 
     kind = c.repair or spec.default_repair
     match primary.type:
         case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INSERT_PREREQUISITE:
             steps = (*c.prerequisites, *(f.description for f in frames if not f.negated))
-            message = f"{because} I will {c.prerequisites[0] if c.prerequisites else 'prepare'} first, then {doing}."
+            first = c.prerequisites[0] if c.prerequisites else "prepare"
+            message = f"{because} I will {first} first, then {doing}."
             repair = Repair(kind=kind, message=message, inserted_steps=steps)
         case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INFORM_NO_ACTION:
             message = f"No action needed: {because} Nothing to {doing}."
@@ -125,6 +126,8 @@ def plan_repair(
                 question=f"May I {doing}? Please confirm you have consent or authorisation.",
                 alternatives=alternatives,
             )
+        case _ if isinstance(c.predicate, Exists):
+            repair = _which(c.predicate, primary, world, doing)
         case MismatchType.MULTI_USER:
             repair = _coordinate(primary, frames, world)
             if repair.kind is RepairKind.ESCALATE:
@@ -141,7 +144,13 @@ def plan_repair(
                 or f"What would you like me to do instead of {doing}?",
                 alternatives=alternatives,
             )
-    return repair, f"{repair.message}{tail}"
+    return repair, _explain(repair, evidence, tail)
+
+
+def _explain(repair: Repair, evidence: str, tail: str) -> str:
+    """The message, the other types found, and the evidence (unless the message already cites it)."""
+    cited = "" if evidence in repair.message else f" Evidence: {evidence}."
+    return f"{repair.message}{cited}{tail}"
 
 
 def _unverified(
@@ -173,6 +182,54 @@ def _unverified(
         else f"Can you confirm that {ordered[0].text[0].lower()}{ordered[0].text[1:].rstrip('.')}?"
     )
     return Repair(kind=kind, message=message, question=question), message
+
+
+def _which(p: Exists, v: ViolatedConstraint, world: WorldView, doing: str) -> Repair:
+    """Referential failures: list the candidates, or say what is there instead."""
+    matches = [f.entity for f in v.evidence if f.attribute == "matches"]
+    if matches:
+        names = [_describe_entity(m, world) for m in matches]
+        listed = f"{', '.join(names[:-1])} or {names[-1]}" if len(names) > 1 else names[0]
+        return Repair(
+            kind=RepairKind.CLARIFY,
+            message=f"There is more than one {p.noun} here; I need to know which one before I act.",
+            question=f"Which {p.noun} do you mean: {listed}?",
+            alternatives=tuple(names),
+        )
+    seen: list[str] = []
+    for f in v.evidence:
+        if f.attribute == "entities" and isinstance(f.value, list):
+            counts: dict[str, int] = {}
+            for name in f.value:
+                counts[str(name)] = counts.get(str(name), 0) + 1
+            seen = [name if n == 1 else f"{n} × {name}" for name, n in counts.items()]
+    there = f" I can see: {', '.join(seen)}." if seen else ""
+    return Repair(
+        kind=RepairKind.CLARIFY,
+        message=f"I can't find {_article(p.noun)} here.{there}",
+        question=f"Which object do you mean by \"{p.noun}\"?",
+        alternatives=tuple(seen),
+    )
+
+
+def _article(noun: str) -> str:
+    return f"any {noun}" if noun.endswith("s") else f"a {noun}"
+
+
+def _describe_entity(entity_id: str, world: WorldView) -> str:
+    """'the red cup', 'the cup by the sink', or 'the cup (cup_2)' when nothing tells them apart."""
+    entity = world.entity(entity_id)
+    label = entity.label if entity is not None else entity_id
+    for attribute in ("color", "size", "material"):
+        fact = world.fact(entity_id, attribute)
+        if fact is not None and not fact.absent and isinstance(fact.value, str):
+            return f"the {fact.value} {label}"
+    for r in world.relations():
+        if r.subject == entity_id and r.relation in ("on", "near", "next_to", "located_in", "in"):
+            other = world.entity(r.object)
+            where = "by" if r.relation in ("near", "next_to") else "on" if r.relation == "on" else "in"
+            return f"the {label} {where} the {other.label if other else r.object}"
+    return f"the {label} ({entity_id})"
 
 
 def _stakeholders(v: ViolatedConstraint) -> list[tuple[str, str | None, str]]:
@@ -217,7 +274,10 @@ def _coordinate(v: ViolatedConstraint, frames: Sequence[ActionFrame], world: Wor
             return Repair(
                 kind=RepairKind.NEGOTIATE,
                 message=f"{conflict} By the {name}, the {my_role}'s request takes priority.",
-                question=f"I will {doing} and explain this to {', '.join(o[0] for o in others)}. Is that all right?",
+                question=(
+                    f"I will {doing} and explain this to {', '.join(o[0] for o in others)}. "
+                    "Is that all right?"
+                ),
                 alternatives=(
                     f"{doing} after explaining the {name}",
                     "agree on a compromise together",

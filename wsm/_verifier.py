@@ -46,7 +46,7 @@ __all__ = ["Verifier", "VerifierConfig"]
 
 
 class VerifierConfig(BaseModel):
-    """Tunable parameters of the check (all have defaults that reproduce the documented behaviour)."""
+    """Tunable parameters of a check; the defaults give the documented behaviour."""
 
     model_config = ConfigDict(frozen=True, extra="forbid")
 
@@ -200,13 +200,12 @@ class Verifier:
         run.trace.extend(steps)
         self._absorb(run, requests, evidence, since)
         since = time.perf_counter()
+        revision: Revision | None = None
         try:
-            revision: Revision | None = await self.reasoner.arevise(
-                hypothesis, evidence, WorldSummary(run.world)
-            )
-            run.step("revise", _describe_revision(revision), since)
+            revised = await self.reasoner.arevise(hypothesis, evidence, WorldSummary(run.world))
+            run.step("revise", _describe_revision(revised), since)
+            revision = revised
         except Exception as exc:
-            revision = None
             run.step(
                 "revise", f"failed ({type(exc).__name__}: {exc}); the core decides alone", since
             )
@@ -493,4 +492,5 @@ def _describe_hypothesis(h: Hypothesis) -> str:
 
 
 def _describe_revision(r: Revision) -> str:
-    return f"wsm={r.wsm} primary={r.primary_type.value if r.primary_type else None} handling={r.recommended_handling.value}"
+    primary = r.primary_type.value if r.primary_type else None
+    return f"wsm={r.wsm} primary={primary} handling={r.recommended_handling.value}"

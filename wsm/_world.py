@@ -1,9 +1,10 @@
 """The robot's augmented world state ``W_r = <S_r, A_r, N_r>``.
 
-A scene graph (entities and relations) plus time-indexed facts, each tagged with the channel it came
-from: onboard perception and execution state (``S_r``), IoT and digital services (``A_r``), policies,
-roles and stakeholders (``N_r``). Facts are never overwritten: every update is appended, so the full
-history stays available for audit, and the *current* value of an attribute is its latest fact.
+A scene graph (entities and relations) plus time-indexed facts, each tagged with the channel it
+came from: onboard perception and execution state (``S_r``), IoT and digital services (``A_r``),
+policies, roles and stakeholders (``N_r``). Facts are never overwritten: every update is appended,
+so the full history stays available for audit, and an attribute's *current* value is its latest
+fact.
 
 :meth:`WorldState.layer` gives a cheap read-through child state; the verifier writes acquired
 evidence into such a layer so the caller's world state is never modified by a check.

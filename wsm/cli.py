@@ -13,6 +13,8 @@ import sys
 from collections.abc import Sequence
 from typing import TextIO
 
+from pydantic import BaseModel
+
 from ._errors import WsmError
 from ._model import Verdict
 
@@ -88,8 +90,10 @@ def render(verdict: Verdict, *, trace: bool = False) -> str:
     lines = [f"Instruction: {verdict.instruction}"]
     if verdict.wsm:
         types = ", ".join(t.value for t in verdict.types)
-        lines.append(f"Mismatch:    {verdict.primary_type.value if verdict.primary_type else '-'} "
-                     f"(severity {verdict.severity.value}; all: {types})")
+        lines.append(
+            f"Mismatch:    {verdict.primary_type.value if verdict.primary_type else '-'} "
+            f"(severity {verdict.severity.value}; all: {types})"
+        )
     else:
         lines.append("Mismatch:    none verified")
     lines.append(f"Decision:    {verdict.repair.kind.value}")
@@ -115,8 +119,8 @@ def render(verdict: Verdict, *, trace: bool = False) -> str:
     sources = ", ".join(c.value for c in verdict.evidence_sources) or "none"
     lines.append(f"Sources:     {sources}")
     if trace:
-        for step in verdict.trace:
-            lines.append(f"  [{step.step}] {step.detail} ({step.elapsed_ms:.2f} ms)")
+        for entry in verdict.trace:
+            lines.append(f"  [{entry.step}] {entry.detail} ({entry.elapsed_ms:.2f} ms)")
     return "\n".join(lines) + "\n"
 
 
@@ -134,7 +138,7 @@ def _schema(model: str, out: TextIO) -> int:
     from ._scene import Scene
     from ._world import WorldSnapshot
 
-    models = {
+    models: dict[str, type[BaseModel]] = {
         "scene": Scene,
         "verdict": Verdict,
         "world": WorldSnapshot,

@@ -3,7 +3,8 @@
 Use them to test your own robot integration without hardware, services or a model::
 
     from wsm.testing import FakeIoT
-    iot = FakeIoT([wsm.Fact(entity="light", attribute="power", value="off", channel=wsm.Channel.IOT)])
+    off = wsm.Fact(entity="light", attribute="power", value="off", channel=wsm.Channel.IOT)
+    iot = FakeIoT([off])
 """
 
 from __future__ import annotations

@@ -15,12 +15,34 @@ from ._library import ActionLibrary, ActionSpec
 __all__ = ["Clause", "NounPhrase", "ParsedInstruction", "parse", "split_speakers"]
 
 _DETERMINERS = frozenset(
-    "the a an my your his her their our its this that these those some any all both every each "
-    "one of".split()
+    [
+        "the",
+        "a",
+        "an",
+        "my",
+        "your",
+        "his",
+        "her",
+        "their",
+        "our",
+        "its",
+        "this",
+        "that",
+        "these",
+        "those",
+        "some",
+        "any",
+        "all",
+        "both",
+        "every",
+        "each",
+        "one",
+        "of",
+    ]
 )
-_PRONOUNS = frozenset("it this that them they these those one ones".split())
-_SPEAKER_WORDS = frozenset("me i us myself ourselves".split())
-_ROBOT_WORDS = frozenset("you yourself".split())
+_PRONOUNS = frozenset(["it", "this", "that", "them", "they", "these", "those", "one", "ones"])
+_SPEAKER_WORDS = frozenset(["me", "i", "us", "myself", "ourselves"])
+_ROBOT_WORDS = frozenset(["you", "yourself"])
 _NEGATIONS = ("don't", "do not", "dont", "never", "please don't", "please do not")
 _SPATIAL = (
     "next to",
@@ -255,11 +277,28 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     return None if best is None else best[1]
 
 
+_VERB_FILLERS = frozenset(["a", "an", "some", "few", "several", "more", "any", "couple", "of"])
+
+
 def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] | None:
-    """Match a (possibly phrasal) verb at the start; the particle may follow the object."""
+    """Match a (possibly phrasal) verb at the start; the particle may follow the object.
+
+    Quantifiers inside a verb phrase are skipped: "take some pictures of" is "take pictures of".
+    """
     n = len(phrase)
     if words[:n] == phrase:
         return words[n:], False
+    if n >= 2 and words[:1] == phrase[:1]:
+        i, j = 1, 1
+        while i < len(words) and j < n:
+            if words[i] == phrase[j]:
+                i, j = i + 1, j + 1
+            elif words[i] in _VERB_FILLERS and phrase[j] not in _VERB_FILLERS:
+                i += 1
+            else:
+                break
+        if j == n:
+            return words[i:], False
     if n >= 2 and words[:1] == phrase[:1]:
         tail = phrase[1:]
         rest = words[1:]
@@ -307,11 +346,11 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
             i += 1
     roles: dict[str, NounPhrase] = {}
     object_role = _object_role(spec)
-    for role, chunk in chunks:
+    for marked, chunk in chunks:
         if not chunk:
             continue
         text = " ".join(chunk)
-        if role is None:
+        if marked is None:
             indirect = _indirect_object(chunk, spec)
             if indirect is not None:
                 roles["beneficiary"] = noun_phrase(indirect[0], knowledge)
@@ -319,7 +358,7 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
             if object_role is not None and text:
                 roles.setdefault(object_role, noun_phrase(text, knowledge))
         else:
-            roles.setdefault(role, noun_phrase(text, knowledge))
+            roles.setdefault(marked, noun_phrase(text, knowledge))
     return roles
 
 

@@ -19,7 +19,7 @@ from pydantic import TypeAdapter
 
 from .._adjudication import adjudicate, backed_violations, precedence, score_constraints
 from .._constraints import evaluate
-from .._enums import AssumptionKind, Channel, Family, MismatchType, Severity, TriState
+from .._enums import AssumptionKind, Channel, Family, Severity, TriState
 from .._knowledge import Knowledge, KnowledgeView, load_knowledge
 from .._model import (
     ActionFrame,
@@ -156,7 +156,7 @@ class OfflineReasoner(Reasoner):
         """Apply "no, the other cup" style corrections to the last request of the same speaker."""
         excluded = tuple(x for c in context.corrections for x in c.excludes)
         text = instruction.strip()
-        m = re.match(r"^\s*(?:no|nope|not that(?: one)?|wrong one)\s*[,.!]?\s*(.*)$", text, re.I)
+        m = re.match(r"^\s*(?:no|nope|not that(?: one)?|wrong one)\b\s*[,.!]?\s*(.*)$", text, re.I)
         if m is None:
             return text, excluded
         rest = m.group(1).strip(" .!")
@@ -480,7 +480,7 @@ class OfflineReasoner(Reasoner):
         bindings = dict(f.bindings, robot="robot")
         for effect in f.spec.effects:
             entity = (
-                bindings.get(effect.entity.lstrip("$"), None)
+                bindings.get(effect.entity.lstrip("$"))
                 if effect.entity.startswith("$")
                 else effect.entity
             )
@@ -670,8 +670,8 @@ class OfflineReasoner(Reasoner):
                 flt = flt.model_copy(update={"near": bindings.get(near[1:])})
             from .._constraints import matching_entities
 
-            for entity in matching_entities(flt, w, self.knowledge):
-                reads.append((entity.id, spec.scope["attribute"]))
+            for match in matching_entities(flt, w, self.knowledge):
+                reads.append((match.id, spec.scope["attribute"]))
         if spec.args and not args:
             return None
         if spec.channel in (Channel.STAKEHOLDER, Channel.POLICY) and not spec.reads:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from .._constraints import matching_entities
 from .._knowledge import Knowledge, KnowledgeView
@@ -82,12 +82,14 @@ def resolve(
                 for e in world.entities()
                 if str(world.value(e.id, "contains", "")).lower() in (np.head, np.category)
             ]
-    exact = [e for e in candidates if _exactly(e, np, knowledge)]
+    exact = [e for e in candidates if _exactly(e, np)]
     if exact:
         candidates = exact  # basic-level preference: "the container" is not the cup
+    if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in exact):
+        np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
     narrowed = _narrow(candidates, attributes, view)
     full = flt.model_copy(update={"attributes": attributes})
-    plural = np.plural or plural_ok and np.plural
+    plural = np.plural or (plural_ok and np.plural)
     if not narrowed:
         status = "virtual" if np.category else "missing"
         return Referent(np.text, [], np.category, status, full, plural, np.adjectives)
@@ -96,7 +98,7 @@ def resolve(
     return Referent(np.text, ids, np.category, status, full, np.plural, np.adjectives)
 
 
-def _exactly(entity: Entity, np: NounPhrase, knowledge: Knowledge) -> bool:
+def _exactly(entity: Entity, np: NounPhrase) -> bool:
     words = {np.head, np.text}
     own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
     if words & own:

@@ -50,7 +50,7 @@ def _unknown(kind: str, name: str, choices: list[str]) -> ConfigurationError:
 def resolve_reasoner(
     name: str, registry: Mapping[str, Any] | None = None, *, knowledge: Knowledge | None = None
 ) -> Reasoner:
-    """Build the reasoner a name refers to (``"offline"``, or ``"NAME:ARG"`` for registered ones)."""
+    """Build the reasoner a name refers to: ``"offline"``, or ``"NAME:ARG"`` for registered ones."""
     base, _, arg = name.partition(":")
     factory = (registry or {}).get(base) or _BUILTIN_REASONERS.get(base)
     if factory is None:
