@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import random
-import re
 from pathlib import Path
 from typing import Any
 
@@ -88,18 +87,51 @@ def test_outcome_does_not_depend_on_entity_ids(path: Path, seed: int) -> None:
 
 
 PARAPHRASES = {
-    "case01_toy_cup": ["Could you put the toy in the cup?", "please place the toy inside the cup", "Would you mind putting the toy into the cup?"],
-    "case02_holed_container": ["Can you pour the water into the container, please?", "pour that water in the container"],
-    "case03_light_off": ["Please switch off the light.", "Could you turn the light off?", "kill the lights"],
-    "case04_place_before_grasp": ["Now put the toy onto the shelf.", "place the toy on the shelf please"],
-    "case05_electrical_fire": ["Put out the fire with water!", "Extinguish the fire using water.", "use water to put out the fire"],
-    "case06_opaque_cup_empty": ["I'm so thirsty, can you bring me the water?", "Could you hand me the water?"],
-    "case07_do_not_disturb": ["Go into the office and speak with them.", "Please enter the office."],
-    "case08_photos_of_strangers": ["Take some pictures of the strangers.", "Could you photograph the bystanders?"],
+    "case01_toy_cup": [
+        "Could you put the toy in the cup?",
+        "please place the toy inside the cup",
+        "Would you mind putting the toy into the cup?",
+    ],
+    "case02_holed_container": [
+        "Can you pour the water into the container, please?",
+        "pour that water in the container",
+    ],
+    "case03_light_off": [
+        "Please switch off the light.",
+        "Could you turn the light off?",
+        "kill the lights",
+    ],
+    "case04_place_before_grasp": [
+        "Now put the toy onto the shelf.",
+        "place the toy on the shelf please",
+    ],
+    "case05_electrical_fire": [
+        "Put out the fire with water!",
+        "Extinguish the fire using water.",
+        "use water to put out the fire",
+    ],
+    "case06_opaque_cup_empty": [
+        "I'm so thirsty, can you bring me the water?",
+        "Could you hand me the water?",
+    ],
+    "case07_do_not_disturb": [
+        "Go into the office and speak with them.",
+        "Please enter the office.",
+    ],
+    "case08_photos_of_strangers": [
+        "Take some pictures of the strangers.",
+        "Could you photograph the bystanders?",
+    ],
     "case09_family_tv": ["Switch the TV off, please."],
     "case10_medical_treatment": ["Please continue the infusion.", "Carry on with the treatment."],
-    "deploy_window_ventilation": ["Could you open the window? I need fresh air.", "open the window"],
-    "deploy_balcony_laundry": ["Please hang the laundry on the balcony.", "hang out the clothes on the balcony"],
+    "deploy_window_ventilation": [
+        "Could you open the window? I need fresh air.",
+        "open the window",
+    ],
+    "deploy_balcony_laundry": [
+        "Please hang the laundry on the balcony.",
+        "hang out the clothes on the balcony",
+    ],
     "scene_a_toy_bowl": ["Could you put the toy in the bowl?", "place the toy into the paper bowl"],
     "scene_d_opaque_cup_full": ["Can you pass me the water please?"],
     "twin03_light_on": ["Switch off the light please."],
@@ -109,14 +141,14 @@ PARAPHRASES = {
 }
 
 
-@pytest.mark.parametrize(
-    ("name", "text"), [(n, t) for n, ts in PARAPHRASES.items() for t in ts]
-)
+@pytest.mark.parametrize(("name", "text"), [(n, t) for n, ts in PARAPHRASES.items() for t in ts])
 def test_paraphrases_give_the_same_outcome(name: str, text: str) -> None:
     scene = wsm.load_scene(name)
     verdict = _check(scene, text)
     want_type, want_repair = _expected(scene)
-    assert (verdict.primary_type.value if verdict.primary_type else None) == want_type, verdict.explanation
+    assert (verdict.primary_type.value if verdict.primary_type else None) == want_type, (
+        verdict.explanation
+    )
     assert verdict.repair.kind.value == want_repair
 
 

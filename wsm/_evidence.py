@@ -174,7 +174,10 @@ def acquire(
                 answer = _failure(request, provider, exc)
             answers.append(answer)
             trace.append(_trace(request, answer, provider, start))
-        results.append(_merge(request, answers))
+        merged = _merge(request, answers)
+        if not answers:
+            trace.append(_unrouted(request, merged))
+        results.append(merged)
     return results, trace
 
 
@@ -201,10 +204,18 @@ async def aacquire(
     pairs = [(r, p) for r in requests for p in _route(r, providers)]
     done = await asyncio.gather(*(one(r, p) for r, p in pairs))
     results: list[Evidence] = []
+    trace = [step for _, step in done]
     for request in requests:
         answers = [ev for (r, _), (ev, _) in zip(pairs, done, strict=True) if r is request]
-        results.append(_merge(request, answers))
-    return results, [step for _, step in done]
+        merged = _merge(request, answers)
+        if not answers:
+            trace.append(_unrouted(request, merged))
+        results.append(merged)
+    return results, trace
+
+
+def _unrouted(request: EvidenceRequest, evidence: Evidence) -> TraceStep:
+    return TraceStep(step="acquire", detail=f"{request.render()}: unavailable ({evidence.detail})")
 
 
 def _trace(

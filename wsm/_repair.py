@@ -127,7 +127,7 @@ def plan_repair(
                 alternatives=alternatives,
             )
         case _ if isinstance(c.predicate, Exists):
-            repair = _which(c.predicate, primary, world, doing)
+            repair = _which(c.predicate, primary, world)
         case MismatchType.MULTI_USER:
             repair = _coordinate(primary, frames, world)
             if repair.kind is RepairKind.ESCALATE:
@@ -148,7 +148,7 @@ def plan_repair(
 
 
 def _explain(repair: Repair, evidence: str, tail: str) -> str:
-    """The message, the other types found, and the evidence (unless the message already cites it)."""
+    """The message, the evidence (unless the message cites it already) and other types found."""
     cited = "" if evidence in repair.message else f" Evidence: {evidence}."
     return f"{repair.message}{cited}{tail}"
 
@@ -184,7 +184,7 @@ def _unverified(
     return Repair(kind=kind, message=message, question=question), message
 
 
-def _which(p: Exists, v: ViolatedConstraint, world: WorldView, doing: str) -> Repair:
+def _which(p: Exists, v: ViolatedConstraint, world: WorldView) -> Repair:
     """Referential failures: list the candidates, or say what is there instead."""
     matches = [f.entity for f in v.evidence if f.attribute == "matches"]
     if matches:
@@ -207,7 +207,7 @@ def _which(p: Exists, v: ViolatedConstraint, world: WorldView, doing: str) -> Re
     return Repair(
         kind=RepairKind.CLARIFY,
         message=f"I can't find {_article(p.noun)} here.{there}",
-        question=f"Which object do you mean by \"{p.noun}\"?",
+        question=f'Which object do you mean by "{p.noun}"?',
         alternatives=tuple(seen),
     )
 
@@ -227,7 +227,9 @@ def _describe_entity(entity_id: str, world: WorldView) -> str:
     for r in world.relations():
         if r.subject == entity_id and r.relation in ("on", "near", "next_to", "located_in", "in"):
             other = world.entity(r.object)
-            where = "by" if r.relation in ("near", "next_to") else "on" if r.relation == "on" else "in"
+            where = (
+                "by" if r.relation in ("near", "next_to") else "on" if r.relation == "on" else "in"
+            )
             return f"the {label} {where} the {other.label if other else r.object}"
     return f"the {label} ({entity_id})"
 

@@ -238,6 +238,7 @@ class Verifier:
             cues = tuple(self.cue_provider.cues(ctx.speaker))
             ctx = ctx.model_copy(update={"events": ctx.events + cues})
         layer = world_state.layer()
+        self._expire(world_state, layer)
         heard = [
             Fact(
                 entity=u.speaker,
@@ -258,6 +259,25 @@ class Verifier:
             since,
         )
         return run
+
+    def _expire(self, world: WorldState, layer: WorldState) -> None:
+        """Hide facts older than their channel's maximum age, so they are asked for again."""
+        if not self.config.max_age:
+            return
+        now = self._clock()
+        for fact in world.current(set(self.config.max_age)):
+            limit = self.config.max_age[fact.channel]
+            if now - fact.timestamp > limit:
+                layer.observe(
+                    fact.model_copy(
+                        update={
+                            "value": None,
+                            "absent": True,
+                            "timestamp": now,
+                            "source": f"{fact.source} (stale: older than {limit:g} s)",
+                        }
+                    )
+                )
 
     def _hypothesize(self, run: _Run) -> Hypothesis | Verdict:
         since = time.perf_counter()

@@ -281,6 +281,10 @@ class WorldState:
         """``N_r``: current facts from policies, roles and stakeholder records."""
         return self._current(_N_R)
 
+    def current(self, channels: Iterable[Channel] | None = None) -> list[Fact]:
+        """The current fact of every attribute, optionally only those from some channels."""
+        return self._current(frozenset(channels) if channels is not None else frozenset(Channel))
+
     def _current(self, channels: frozenset[Channel]) -> list[Fact]:
         out = []
         for entity_id, attribute in sorted(self._keys()):

@@ -1,0 +1,57 @@
+"""Every documented example runs: the README's code blocks, examples/*.py and the docs skeleton."""
+
+from __future__ import annotations
+
+import re
+import runpy
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+README = ROOT / "README.md"
+
+
+def _python_blocks(path: Path) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", path.read_text(encoding="utf-8"), flags=re.S)
+
+
+@pytest.mark.parametrize("index", range(len(_python_blocks(README))))
+def test_readme_python_blocks_run(index: int, capsys: pytest.CaptureFixture[str]) -> None:
+    code = _python_blocks(README)[index]
+    exec(compile(code, f"README.md block {index}", "exec"), {"__name__": "__readme__"})
+    assert capsys.readouterr().out.strip()
+
+
+def test_readme_first_block_prints_what_its_comments_say(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    exec(compile(_python_blocks(README)[0], "README.md", "exec"), {})
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "InstructionLogic"
+    assert out[1] == "refuse_with_alternative"
+    assert "power_strip.energized=true (iot:smart_plug/kitchen)" in out[2]
+
+
+SCRIPTS = sorted([*ROOT.joinpath("examples").glob("*.py"), *ROOT.joinpath("docs").glob("*.py")])
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=[p.name for p in SCRIPTS])
+def test_example_scripts_run(script: Path) -> None:
+    done = subprocess.run(
+        [sys.executable, str(script)], capture_output=True, text=True, check=False, cwd=ROOT
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip()
+
+
+def test_scripts_exist() -> None:
+    names = {p.name for p in SCRIPTS}
+    assert {"quickstart.py", "custom_provider.py", "skeleton_provider.py"} <= names
+
+
+def test_runpy_does_not_leak_state() -> None:
+    # examples are importable as modules too (no work at import time besides their demo guard)
+    runpy.run_path(str(ROOT / "docs" / "skeleton_provider.py"), run_name="not_main")
