@@ -11,8 +11,9 @@ Definitions (see ``docs/delta.md``). For every evaluated constraint φ with ``sa
   state and commonsense.
 * ``Δ_x = 1 − Π_{φ ∈ x} (1 − w(φ))`` (a noisy-OR: in [0, 1], monotone in every ``w``).
 * ``Δ = Σ_x λ_x Δ_x`` with ``Σ λ = 1``.
-* ``A = 1`` iff every critical (safety or norm) constraint has ``sat_r = 1``: an unverified safety
-  assumption makes the instruction inadmissible, never admissible.
+* ``A = 1`` iff every critical (safety or norm) constraint has ``sat_r = 1`` and no norm
+  constraint (family R) or high-severity constraint has ``sat_r = 0``: an unverified safety
+  assumption makes the instruction inadmissible, never admissible, whatever the weights.
 * ``τ = τ₀ · (1 − κ_r·risk) · (1 − κ_t·(1 − trust)) · (1 − κ_u·uncertainty)``: riskier tasks, less
   trusted users and more uncertain interactions lower the threshold.
 * Trigger: ``Δ > τ ∨ A = 0``.
@@ -157,8 +158,14 @@ def delta(
 
 
 def admissible(constraints: Iterable[Constraint]) -> bool:
-    """``A = 1`` iff every critical constraint is verified to hold."""
-    return all(c.sat_r is TriState.TRUE for c in constraints if c.critical)
+    """``A = 1`` iff every critical constraint is verified to hold and no norm or high-severity
+    constraint is verified to fail."""
+    for c in constraints:
+        if c.critical and c.sat_r is not TriState.TRUE:
+            return False
+        if c.sat_r is TriState.FALSE and (c.family is Family.R or c.severity is Severity.HIGH):
+            return False
+    return True
 
 
 def threshold(

@@ -293,6 +293,20 @@ class WorldState:
                 out.append(current)
         return out
 
+    def execution(self) -> dict[str, Fact]:
+        """The robot's execution state (gripper, completed steps, location) as current facts."""
+        return self.attributes("robot")
+
+    def requests(self) -> dict[str, Fact]:
+        """Each person's current request (what they last asked for), by person id."""
+        out = {}
+        for entity_id, attribute in sorted(self._keys()):
+            if attribute == "request":
+                current = self.fact(entity_id, attribute)
+                if current is not None and not current.absent:
+                    out[entity_id] = current
+        return out
+
     def devices(self) -> list[Entity]:
         """Entities of kind ``device``."""
         return self.entities(kind="device")
