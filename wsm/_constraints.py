@@ -145,6 +145,8 @@ def _compare(p: AttrCompare, w: WorldView) -> Outcome:
     missing = tuple(key for key, f in ((p.left, left), (p.right, right)) if f is None)
     if left is None or right is None:
         return Outcome(TriState.UNKNOWN, missing=missing)
+    if isinstance(right.value, bool):
+        return Outcome(TriState.UNKNOWN, (left, right))  # a flag is not a measurement
     try:
         rhs = float(right.value) + p.margin
     except (TypeError, ValueError):
@@ -197,6 +199,10 @@ def matching_entities(
         ):
             continue
         out.append(entity)
+    if flt.most_specific:
+        named = [e for e in out if _named(e, flt.names)] if flt.names else []
+        exact = [e for e in out if e.category in flt.categories]
+        out = named or exact or out
     return sorted(out, key=lambda e: e.id)
 
 

@@ -87,6 +87,9 @@ class EntityFilter(_Predicate):
     """Also match entities whose id, name or alias is one of these words."""
     near: str | None = None
     """Only entities related to this one (spatial references such as "beside the sink")."""
+    most_specific: bool = False
+    """Keep only the most specific matches: entities named by ``names`` if any, else those whose
+    category is exactly one of ``categories`` if any ("the container" is not the cup)."""
 
 
 class Exists(_Predicate):

@@ -196,6 +196,12 @@ def _which(p: Exists, v: ViolatedConstraint, world: WorldView) -> Repair:
             question=f"Which {p.noun} do you mean: {listed}?",
             alternatives=tuple(names),
         )
+    if any(name.startswith("<") for name in p.filter.names):
+        return Repair(
+            kind=RepairKind.CLARIFY,
+            message=f'I am not sure what "{p.noun}" refers to.',
+            question=f'What do you mean by "{p.noun}"?',
+        )
     seen: list[str] = []
     for f in v.evidence:
         if f.attribute == "entities" and isinstance(f.value, list):

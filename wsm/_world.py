@@ -107,7 +107,7 @@ class WorldState:
         items = (facts,) if isinstance(facts, Fact) else tuple(facts)
         with self._lock:
             for fact in items:
-                if self.entity(fact.entity) is None:
+                if self.entity(fact.entity) is None and not fact.absent:
                     self._entities[fact.entity] = Entity(id=fact.entity)
                     self._graph = None
                 self._history.setdefault((fact.entity, fact.attribute), []).append(fact)

@@ -26,6 +26,7 @@ from .._model import (
     Assumption,
     Belief,
     Constraint,
+    Entity,
     Evidence,
     EvidenceRequest,
     HumanState,
@@ -196,7 +197,11 @@ class OfflineReasoner(Reasoner):
                 # does not enter the place one is already in.
                 taken = tuple(i for r in frame.refs.values() for i in r.ids)
                 here = (
-                    tuple(x.object for x in w.relations(subject="robot", relation="located_in"))
+                    tuple(
+                        x.object
+                        for x in w.relations(subject="robot", relation="located_in")
+                        if not _names(w.entity(x.object), np.head, np.text)
+                    )
                     if role_spec.exclude_current_place
                     else ()
                 )
@@ -209,6 +214,8 @@ class OfflineReasoner(Reasoner):
                     excluded=excluded + taken + here,
                     plural_ok=role_spec.plural_ok,
                 )
+            if ref.status == "virtual" and role_spec.must_exist:
+                ref.status = "missing"  # a kind of thing is not enough: this role needs the thing
             frame.refs[role] = ref
             if ref.bound is not None:
                 frame.bindings[role] = ref.bound
@@ -305,10 +312,11 @@ class OfflineReasoner(Reasoner):
     def _referential(self, f: _Frame, w: WorldState) -> list[Constraint]:
         out = []
         for role, ref in f.refs.items():
-            role_spec = f.spec.roles[role]
+            if ref.status == "unresolved":
+                ref.filter = EntityFilter(names=(f"<{ref.noun}>",))  # matches nothing: ask
             if ref.filter is None or ref.status in ("speaker", "robot"):
                 continue
-            if ref.status == "virtual" and not role_spec.must_exist:
+            if ref.status == "virtual":
                 continue
             noun = ref.noun
             text = f"There is {'such a thing as' if ref.plural else 'exactly one'} {noun} here."
@@ -739,6 +747,14 @@ class OfflineReasoner(Reasoner):
         )
 
 
+def _names(entity: Entity | None, *words: str) -> bool:
+    """Whether the words name this very entity (its id, name or an alias)."""
+    if entity is None:
+        return False
+    own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
+    return any(w in own for w in words)
+
+
 def _as_violation(c: Constraint, taxonomy: Taxonomy) -> Any:
     from .._model import ViolatedConstraint
 
@@ -761,11 +777,19 @@ def _substitute(template: Any, bindings: dict[str, str]) -> Any:
 
 
 def _render(template: str, labels: dict[str, str], f: _Frame) -> str:
+    """Fill ``{role}`` and ``{noun:role}``; a ``[...]`` segment is dropped if a role is unfilled."""
+
     def noun(m: re.Match[str]) -> str:
         ref = f.refs.get(m.group(1))
         return ref.noun if ref is not None else m.group(1)
 
-    text = re.sub(r"\{noun:([a-z_]+)\}", noun, template)
+    def optional(m: re.Match[str]) -> str:
+        roles = re.findall(r"\{(?:noun:)?([a-z_]+)\}", m.group(1))
+        filled = all(r in f.refs or (r in labels and r not in f.spec.roles) for r in roles)
+        return m.group(1) if filled else ""
+
+    text = re.sub(r"\[([^\]]*)\]", optional, template)
+    text = re.sub(r"\{noun:([a-z_]+)\}", noun, text)
     for role, label in labels.items():
         text = text.replace("{" + role + "}", label)
     return re.sub(r"\bthe you\b", "you", text)

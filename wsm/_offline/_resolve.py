@@ -68,7 +68,9 @@ def resolve(
         if (adj := knowledge.adjectives[word]).op == "eq"
     }
     names = tuple(dict.fromkeys([np.head, np.text]))
-    flt = EntityFilter(categories=categories, names=names, exclude=exclude, near=near)
+    flt = EntityFilter(
+        categories=categories, names=names, exclude=exclude, near=near, most_specific=True
+    )
     candidates = [
         e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
     ]
@@ -82,10 +84,7 @@ def resolve(
                 for e in world.entities()
                 if str(world.value(e.id, "contains", "")).lower() in (np.head, np.category)
             ]
-    exact = [e for e in candidates if _exactly(e, np)]
-    if exact:
-        candidates = exact  # basic-level preference: "the container" is not the cup
-    if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in exact):
+    if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in candidates):
         np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
     narrowed = _narrow(candidates, attributes, view)
     full = flt.model_copy(update={"attributes": attributes})
@@ -96,14 +95,6 @@ def resolve(
     ids = [e.id for e in narrowed]
     status = "found" if len(ids) == 1 or np.plural else "ambiguous"
     return Referent(np.text, ids, np.category, status, full, np.plural, np.adjectives)
-
-
-def _exactly(entity: Entity, np: NounPhrase) -> bool:
-    words = {np.head, np.text}
-    own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
-    if words & own:
-        return True
-    return np.category is not None and entity.category == np.category
 
 
 def _narrow(
