@@ -200,9 +200,9 @@ def matching_entities(
             continue
         out.append(entity)
     if flt.most_specific:
-        named = [e for e in out if _named(e, flt.names)] if flt.names else []
+        by_name = [e for e in out if _named(e, flt.names)] if flt.names else []
         exact = [e for e in out if e.category in flt.categories]
-        out = named or exact or out
+        out = by_name or exact or out
     return sorted(out, key=lambda e: e.id)
 
 
