@@ -63,6 +63,9 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
     except WsmError as exc:
         print(f"wsm: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except BrokenPipeError:  # output piped into `head` and closed early
+        sys.stderr.close()
+        return EXIT_PROCEED
 
 
 def _check(args: argparse.Namespace, out: TextIO) -> int:
