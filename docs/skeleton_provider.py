@@ -94,7 +94,7 @@ def demo_world() -> wsm.WorldState:
     """The robot's own view: it knows the light exists and where, not whether it is on."""
     return wsm.WorldState(
         entities=[
-            wsm.Entity(id="living_room", kind="room", category="living_room", name="living room"),
+            wsm.Entity(id="living_room", kind="room", category="room", name="living room"),
             wsm.Entity(id="ceiling_light", kind="device", category="light", name="ceiling light"),
         ],
         relations=[

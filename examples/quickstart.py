@@ -18,7 +18,7 @@ def build_world() -> wsm.WorldState:
     """What the robot knows before asking anyone: a room and a light it knows exists."""
     return wsm.WorldState(
         entities=[
-            wsm.Entity(id="living_room", kind="room", category="living_room", name="living room"),
+            wsm.Entity(id="living_room", kind="room", category="room", name="living room"),
             wsm.Entity(id="ceiling_light", kind="device", category="light", name="ceiling light"),
         ],
         relations=[
