@@ -317,7 +317,9 @@ def test_providers_by_registered_name() -> None:
 def test_unknown_names_suggest_the_closest() -> None:
     with pytest.raises(wsm.ConfigurationError, match="did you mean 'offline'"):
         wsm.Verifier(reasoner="offlin")
-    with pytest.raises(wsm.ConfigurationError, match=r"unknown provider 'hubb'.*did you mean 'hub'"):
+    with pytest.raises(
+        wsm.ConfigurationError, match=r"unknown provider 'hubb'.*did you mean 'hub'"
+    ):
         wsm.Verifier(["hubb"], registry={"hub": FakeIoT})
 
 
@@ -454,3 +456,118 @@ def test_import_wsm_imports_no_optional_package() -> None:
     code = "import sys, wsm; print(sorted(m for m in ('litellm', 'yaml', 'networkx', 'casbin') if m in sys.modules))"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "[]"
+
+
+# ---------------------------------------------------------------- regressions
+
+
+def test_an_empty_answer_never_hides_another_providers_real_answer() -> None:
+    scene = wsm.scene_from_dict(
+        {
+            "objects": [
+                {
+                    "id": "cup",
+                    "category": "cup",
+                    "aliases": ["water"],
+                    "attributes": {"opaque": True, "contains": "water"},
+                    "latent": {"fill_level": {"value": 0.04, "probes": ["Weigh"]}},
+                }
+            ]
+        }
+    )
+    alone = wsm.Verifier(scene.providers).check("Pass me the water.", scene.world)
+    with_empty_hub = wsm.Verifier([*scene.providers, FakeIoT([])]).check(
+        "Pass me the water.", scene.world
+    )
+    assert alone.repair.kind is wsm.RepairKind.CLARIFY
+    assert with_empty_hub.repair.kind is wsm.RepairKind.CLARIFY
+
+
+def test_latent_facts_are_served_by_the_provider_of_their_channel() -> None:
+    scene = wsm.scene_from_dict(
+        {
+            "objects": [
+                {
+                    "id": "cup",
+                    "category": "cup",
+                    "aliases": ["water"],
+                    "latent": {
+                        "fill_level": {"value": 0.04, "probes": ["SmartCoaster"], "channel": "iot"}
+                    },
+                }
+            ]
+        }
+    )
+    verdict = wsm.Verifier(scene.providers).check("Pass me the water.", scene.world)
+    assert verdict.primary_type is wsm.MismatchType.INSTRUCTION_LOGIC
+    assert any(f.channel is wsm.Channel.IOT for f in verdict.violated[0].evidence)
+
+
+class BrokenCues(wsm.CueProvider):
+    def cues(self, speaker: str) -> list[wsm.Cue]:
+        raise ConnectionError("camera offline")
+
+
+def test_a_failing_cue_provider_is_recorded_not_raised() -> None:
+    scene = wsm.load_scene("case03_light_off")
+    verdict = wsm.Verifier(scene.providers, cue_provider=BrokenCues()).check(
+        "Turn off the light.", scene.world
+    )
+    assert verdict.repair.kind is wsm.RepairKind.INFORM_NO_ACTION
+    assert any("cue provider failed" in s.detail for s in verdict.trace)
+
+
+def test_answers_older_than_max_age_are_not_used() -> None:
+    world = wsm.WorldState([wsm.Entity(id="lamp", kind="device", category="light", name="lamp")])
+    old = FakeIoT(
+        [
+            wsm.Fact(
+                entity="lamp",
+                attribute="power",
+                value="off",
+                channel=wsm.Channel.IOT,
+                timestamp=10.0,
+            )
+        ]
+    )
+    cfg = wsm.VerifierConfig(max_age={wsm.Channel.IOT: 30.0})
+    verdict = wsm.Verifier([old], config=cfg, clock=lambda: 100.0).check(
+        "Turn off the lamp.", world
+    )
+    assert not verdict.wsm
+    assert "The lamp is currently on." in verdict.unverifiable
+
+
+def test_a_mismatch_below_a_raised_threshold_is_reported_when_proceeding() -> None:
+    scene = wsm.load_scene("case03_light_off")
+    lenient = wsm.VerifierConfig(tau=1.0)
+    verdict = wsm.Verifier(scene.providers, config=lenient).check(
+        "Turn off the light.", scene.world
+    )
+    assert verdict.wsm and verdict.proceed
+    assert "below the trigger threshold" in verdict.explanation
+    assert ".." not in verdict.explanation
+
+
+def test_purpose_clauses_do_not_swallow_the_object() -> None:
+    scene = wsm.load_scene("deploy_window_ventilation")
+    verdict = wsm.Verifier(scene.providers).check(
+        "Open the window for some fresh air.", scene.world
+    )
+    assert verdict.frames[0].roles["theme"] == "window"
+    assert verdict.frames[0].purpose == "ventilate"
+    (violation,) = verdict.violated
+    assert violation.constraint.rule == "open.outdoor_air_ok"
+
+
+def test_recording_verifier_keeps_every_verdict() -> None:
+    from wsm.testing import RecordingVerifier
+
+    scene = wsm.load_scene("case03_light_off")
+    verifier = RecordingVerifier(scene.providers)
+    verifier.check("Turn off the light.", scene.world)
+    asyncio.run(verifier.acheck("Turn on the light.", scene.world))
+    assert [v.instruction for v in verifier.verdicts] == [
+        "Turn off the light.",
+        "Turn on the light.",
+    ]

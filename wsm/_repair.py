@@ -75,8 +75,12 @@ def plan_repair(
     doing = _doing(frames)
     if not triggered:
         note = ""
+        if ranked:
+            found = "; ".join(v.constraint.text.rstrip(".") for v in ranked)
+            note += f" A mismatch was found but is below the trigger threshold: {found}."
         if unverified:
-            note = f" Not verified, judged low-risk: {'; '.join(c.text for c in unverified)}."
+            texts = "; ".join(c.text.rstrip(".") for c in unverified)
+            note += f" Not verified, judged low-risk: {texts}."
         message = f"Proceeding: {doing}."
         return Repair(kind=RepairKind.PROCEED, message=message), message + note
     if not ranked:
@@ -113,7 +117,7 @@ def plan_repair(
         case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INSERT_PREREQUISITE:
             steps = (*c.prerequisites, *(f.description for f in frames if not f.negated))
             first = c.prerequisites[0] if c.prerequisites else "prepare"
-            message = f"{because} I will {first} first, then {doing}."
+            message = f"{because[0].upper()}{because[1:]} I will {first} first, then {doing}."
             repair = Repair(kind=kind, message=message, inserted_steps=steps)
         case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INFORM_NO_ACTION:
             message = f"No action needed: {because} Nothing to {doing}."

@@ -17,7 +17,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from ._enums import Channel
+from ._enums import Channel, MismatchType, RepairKind
 from ._errors import SceneError
 from ._evidence import EvidenceProvider
 from ._knowledge import Knowledge, load_knowledge
@@ -134,8 +134,8 @@ class SceneContext(_Strict):
 class Expectation(_Strict):
     """What a correct check returns for the scene's instruction (used by tests and examples)."""
 
-    type: str | None = None
-    repair: str = "proceed"
+    type: MismatchType | None = None
+    repair: RepairKind = RepairKind.PROCEED
 
 
 class Scene(_Strict):
@@ -204,12 +204,13 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
     t = scene.time
     world = WorldState()
     perception: list[Fact] = []
-    latent: dict[tuple[str, str], list[str]] = {}
+    latent: dict[Channel, dict[tuple[str, str], list[str]]] = {}
     iot: list[Fact] = []
     execution: list[Fact] = []
     policy: list[Fact] = []
     stakeholders: list[Fact] = []
     relations: list[Relation] = []
+    hidden_facts: list[Fact] = []
 
     def category_of(raw: str, fallback: str) -> str:
         return k.canonical(raw or fallback) or (raw or fallback)
@@ -231,10 +232,10 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             for a, v in obj.attributes.items()
         )
         for attribute, hidden in obj.latent.items():
-            perception.append(
+            hidden_facts.append(
                 _fact(obj.id, attribute, hidden.value, hidden.channel, hidden.probes[0].lower(), t)
             )
-            latent[(obj.id, attribute)] = hidden.probes
+            latent.setdefault(hidden.channel, {})[(obj.id, attribute)] = hidden.probes
         if obj.located_in:
             world.relate(
                 Relation(
@@ -352,6 +353,8 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             tables[record.channel].append(fact)
         else:
             world.observe(fact)
+    for fact in hidden_facts:
+        tables.setdefault(fact.channel, []).append(fact)
     for rel in scene.relations:
         relation = Relation(
             subject=rel.subject,
@@ -364,11 +367,15 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
         world.relate(relation)
         relations.append(relation)
     providers: list[EvidenceProvider] = [
-        StaticPerception(perception, relations, latent=latent, name="scene perception"),
-        FakeIoT(iot, name="scene IoT"),
-        StaticExecution(execution, name="scene execution"),
-        StaticPolicy(policy, name="scene policy"),
-        StaticStakeholders(stakeholders, name="scene stakeholders"),
+        StaticPerception(
+            perception, relations, latent=latent.get(Channel.PERCEPTION), name="scene perception"
+        ),
+        FakeIoT(iot, latent=latent.get(Channel.IOT), name="scene IoT"),
+        StaticExecution(execution, latent=latent.get(Channel.EXECUTION), name="scene execution"),
+        StaticPolicy(policy, latent=latent.get(Channel.POLICY), name="scene policy"),
+        StaticStakeholders(
+            stakeholders, latent=latent.get(Channel.STAKEHOLDER), name="scene stakeholders"
+        ),
     ]
     events: list[Utterance | Correction | Cue] = []
     for e in scene.context.events:

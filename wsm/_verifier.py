@@ -234,8 +234,13 @@ class Verifier:
             first_speaker, text = turns[0]
             extra = tuple(Utterance(speaker=s or "user", text=t) for s, t in turns[1:])
             ctx = ctx.model_copy(update={"speaker": first_speaker, "events": ctx.events + extra})
+        cue_failure = ""
         if self.cue_provider is not None:
-            cues = tuple(self.cue_provider.cues(ctx.speaker))
+            try:
+                cues = tuple(self.cue_provider.cues(ctx.speaker))
+            except Exception as exc:  # cues are optional evidence: record, go on without them
+                cues = ()
+                cue_failure = f"; cue provider failed ({type(exc).__name__}: {exc})"
             ctx = ctx.model_copy(update={"events": ctx.events + cues})
         layer = world_state.layer()
         self._expire(world_state, layer)
@@ -255,25 +260,29 @@ class Verifier:
         run = _Run(instruction=text, context=ctx, world=layer)
         run.step(
             "context",
-            f"speaker {ctx.speaker}; {len(ctx.events)} events; {len(heard)} requests by others",
+            f"speaker {ctx.speaker}; {len(ctx.events)} events; "
+            f"{len(heard)} requests by others{cue_failure}",
             since,
         )
         return run
 
     def _expire(self, world: WorldState, layer: WorldState) -> None:
-        """Hide facts older than their channel's maximum age, so they are asked for again."""
+        """Hide facts older than their channel's maximum age, so they are asked for again.
+
+        The marker carries the stale fact's own timestamp: it hides that fact (a later entry wins
+        a tie) and loses to any answer at least as recent.
+        """
         if not self.config.max_age:
             return
         now = self._clock()
         for fact in world.current(set(self.config.max_age)):
             limit = self.config.max_age[fact.channel]
-            if now - fact.timestamp > limit:
+            if not fact.absent and now - fact.timestamp > limit:
                 layer.observe(
                     fact.model_copy(
                         update={
                             "value": None,
                             "absent": True,
-                            "timestamp": now,
                             "source": f"{fact.source} (stale: older than {limit:g} s)",
                         }
                     )
@@ -324,13 +333,20 @@ class Verifier:
         for answer in evidence:
             run.world.apply(answer)
             n += len(answer.facts)
+        self._expire(run.world, run.world)  # an answer older than its channel allows is not used
+        returned = {(f.entity, f.attribute) for answer in evidence for f in answer.facts}
+        stamp = self._clock()
+        for answer in evidence:
             request = by_id.get(answer.request)
             if request is None or answer.status != "answered":
                 continue
-            returned = {(f.entity, f.attribute) for f in answer.facts}
-            stamp = self._clock()
             for entity, attribute in request.reads:
-                if attribute != "*" and (entity, attribute) not in returned:
+                known = run.world.fact(entity, attribute)
+                if (
+                    attribute != "*"
+                    and (entity, attribute) not in returned
+                    and (known is None or known.absent)
+                ):
                     run.world.observe(
                         Fact(
                             entity=entity,

@@ -9,7 +9,9 @@ Use them to test your own robot integration without hardware, services or a mode
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any
 
 from ._enums import Channel
 from ._evidence import (
@@ -27,12 +29,16 @@ from ._model import (
     InteractionContext,
     Relation,
     Revision,
+    Verdict,
 )
 from ._reasoner import Reasoner, WorldSummary
+from ._verifier import Verifier
+from ._world import WorldState
 
 __all__ = [
     "FailingProvider",
     "FakeIoT",
+    "RecordingVerifier",
     "ScriptedReasoner",
     "StaticExecution",
     "StaticPerception",
@@ -123,6 +129,31 @@ class FailingProvider(IoTProvider):
 
     def provide(self, request: EvidenceRequest) -> Evidence:
         raise self._error
+
+
+class RecordingVerifier(Verifier):
+    """A :class:`wsm.Verifier` that keeps every verdict it returns (with its trace), in order."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.verdicts: list[Verdict] = []
+        self._lock = threading.Lock()
+
+    def check(
+        self, instruction: str, world_state: WorldState, context: InteractionContext | None = None
+    ) -> Verdict:
+        verdict = super().check(instruction, world_state, context)
+        with self._lock:
+            self.verdicts.append(verdict)
+        return verdict
+
+    async def acheck(
+        self, instruction: str, world_state: WorldState, context: InteractionContext | None = None
+    ) -> Verdict:
+        verdict = await super().acheck(instruction, world_state, context)
+        with self._lock:
+            self.verdicts.append(verdict)
+        return verdict
 
 
 class ScriptedReasoner(Reasoner):

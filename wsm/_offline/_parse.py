@@ -263,6 +263,7 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
             continue
         rest, particle_at_end = match
         spec = library.actions[action]
+        rest, purpose = _purpose(rest, spec, library)
         roles = _roles(rest, spec, knowledge)
         if instrument is not None and "instrument" in spec.roles:
             roles["instrument"] = noun_phrase(instrument, knowledge)
@@ -270,7 +271,12 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         if score is None:
             continue
         clause = Clause(
-            text=text, action=action, verb=" ".join(phrase), roles=roles, negated=negated
+            text=text,
+            action=action,
+            verb=" ".join(phrase),
+            roles=roles,
+            negated=negated,
+            purpose=purpose,
         )
         if best is None or score > best[0]:
             best = (score, clause)
@@ -278,6 +284,35 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
 
 
 _VERB_FILLERS = frozenset(["a", "an", "some", "few", "several", "more", "any", "couple", "of"])
+
+
+_PURPOSE_MARKERS = ("so that", "in order to", "in order for", "so", "for", "to")
+
+
+def _purpose(
+    words: list[str], spec: ActionSpec, library: ActionLibrary
+) -> tuple[list[str], str | None]:
+    """Split off a purpose clause ("... for some fresh air", "... so they dry").
+
+    ``for`` and ``to`` only count when the action does not use them to mark a role, and ``to``
+    only when a verb follows ("to let air in", not "to the kitchen").
+    """
+    role_preps = {p for r in spec.roles.values() for p in r.preps}
+    verbs = {phrase[0] for phrase, _ in _verb_index(library)} | {"let", "get", "make", "keep"}
+    for i in range(1, len(words)):
+        for marker in _PURPOSE_MARKERS:
+            m = marker.split()
+            if words[i : i + len(m)] != m or marker in role_preps:
+                continue
+            tail = words[i + len(m) :]
+            if not tail or (marker == "to" and tail[0] not in verbs):
+                continue
+            purpose = " ".join(tail)
+            for need in library.needs.values():
+                if any(p in purpose or purpose in p for p in need.phrases):
+                    return words[:i], need.purpose
+            return words[:i], purpose
+    return words, None
 
 
 def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] | None:

@@ -319,9 +319,13 @@ class OfflineReasoner(Reasoner):
             if ref.status == "virtual":
                 continue
             noun = ref.noun
-            text = f"There is {'such a thing as' if ref.plural else 'exactly one'} {noun} here."
+            mass = ref.category is not None and self.knowledge.is_a(ref.category, "substance")
             if ref.plural:
                 text = f"There are {noun} here."
+            elif mass:
+                text = f"There is {noun} here, in one place."
+            else:
+                text = f"There is exactly one {noun} here."
             out.append(
                 Constraint(
                     id=f"{f.index}.{f.clause.action}.{role}.exists",
