@@ -55,3 +55,36 @@ def test_scripts_exist() -> None:
 def test_runpy_does_not_leak_state() -> None:
     # examples are importable as modules too (no work at import time besides their demo guard)
     runpy.run_path(str(ROOT / "docs" / "skeleton_provider.py"), run_name="not_main")
+
+
+DOC_BLOCKS = [
+    (doc.name, i, code)
+    for doc in sorted(ROOT.joinpath("docs").glob("*.md"))
+    for i, code in enumerate(_python_blocks(doc))
+]
+
+
+def _trailing_comments(code: str) -> list[str]:
+    lines = code.rstrip().splitlines()
+    out: list[str] = []
+    while lines and lines[-1].startswith("# "):
+        out.insert(0, lines.pop()[2:])
+    return out
+
+
+@pytest.mark.parametrize(
+    ("doc", "index", "code"), DOC_BLOCKS, ids=[f"{d}-{i}" for d, i, _ in DOC_BLOCKS]
+)
+def test_docs_python_blocks_print_what_they_claim(
+    doc: str,
+    index: int,
+    code: str,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.chdir(ROOT)
+    exec(compile(code, f"{doc} block {index}", "exec"), {"__name__": "__docs__"})
+    printed = capsys.readouterr().out.strip().splitlines()
+    claimed = _trailing_comments(code)
+    if claimed:
+        assert printed == claimed
