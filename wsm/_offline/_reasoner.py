@@ -18,7 +18,7 @@ from typing import Any
 from pydantic import TypeAdapter
 
 from .._adjudication import adjudicate, backed_violations, precedence, score_constraints
-from .._constraints import evaluate
+from .._constraints import evaluate, matching_entities
 from .._enums import AssumptionKind, Channel, Family, Severity, TriState
 from .._knowledge import Knowledge, KnowledgeView, load_knowledge
 from .._model import (
@@ -33,6 +33,7 @@ from .._model import (
     Hypothesis,
     InteractionContext,
     Revision,
+    ViolatedConstraint,
 )
 from .._predicates import Effect, EntityFilter, Exists, NoConflict, OtherRequest, Predicate
 from .._reasoner import Reasoner, WorldSummary
@@ -461,19 +462,15 @@ class OfflineReasoner(Reasoner):
         categories = f.spec.roles[role].categories or ((entity.category,) if entity else ())
         flt = EntityFilter(categories=categories, exclude=(current,))
         view = KnowledgeView(w, self.knowledge)
-        from .._constraints import matching_entities
-
         ids = tuple(e.id for e in matching_entities(flt, view, self.knowledge))
         labels = {r: f.label(r, w) for r in f.spec.roles}
         labels[role] = "{candidate}"
-        text = _render(f.spec.describe, labels, f).replace("the {candidate}", "the {candidate}")
+        text = _render(f.spec.describe, labels, f)
         return ids, current, f"{text} instead"
 
     def _alternatives(
         self, pre: PreconditionSpec, labels: dict[str, str], f: _Frame, w: WorldState
     ) -> tuple[str, ...]:
-        from .._constraints import matching_entities
-
         out = []
         view = KnowledgeView(w, self.knowledge)
         for alt in pre.alternatives:
@@ -680,8 +677,6 @@ class OfflineReasoner(Reasoner):
             near = spec.scope.get("near")
             if isinstance(near, str) and near.startswith("$"):
                 flt = flt.model_copy(update={"near": bindings.get(near[1:])})
-            from .._constraints import matching_entities
-
             for match in matching_entities(flt, w, self.knowledge):
                 reads.append((match.id, spec.scope["attribute"]))
         if spec.args and not args:
@@ -759,9 +754,7 @@ def _names(entity: Entity | None, *words: str) -> bool:
     return any(w in own for w in words)
 
 
-def _as_violation(c: Constraint, taxonomy: Taxonomy) -> Any:
-    from .._model import ViolatedConstraint
-
+def _as_violation(c: Constraint, taxonomy: Taxonomy) -> ViolatedConstraint:
     return ViolatedConstraint(constraint=c, type=taxonomy.type_of(c.family), evidence=())
 
 
