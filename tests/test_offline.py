@@ -74,6 +74,20 @@ def test_speaker_turns() -> None:
     turns = split_speakers('Parent: "Turn off the TV." Child: "Keep it on."')
     assert turns == [("parent", "Turn off the TV."), ("child", "Keep it on.")]
     assert split_speakers("Turn off the TV.") == [(None, "Turn off the TV.")]
+    unquoted = split_speakers("Doctor: Continue the treatment. Patient: Stop now.")
+    assert unquoted == [("doctor", "Continue the treatment."), ("patient", "Stop now.")]
+    assert split_speakers("Note: the cup is hot. Bring it.") == [
+        (None, "Note: the cup is hot. Bring it.")
+    ]
+
+
+def test_turn_labels_name_people_by_category() -> None:
+    scene = wsm.load_scene("case09_family_tv")
+    verdict = wsm.Verifier(scene.providers).check(
+        "Mom: turn off the TV. Kid: no, keep it on!", scene.world, wsm.InteractionContext()
+    )
+    assert verdict.frames[0].speaker == "parent"
+    assert verdict.primary_type is wsm.MismatchType.MULTI_USER
 
 
 def _scene(*entities: wsm.Entity, facts: tuple[wsm.Fact, ...] = ()) -> wsm.WorldState:

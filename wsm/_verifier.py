@@ -231,9 +231,11 @@ class Verifier:
         text = instruction.strip()
         turns = split_speakers(text)
         if turns[0][0] is not None:
-            first_speaker, text = turns[0]
-            extra = tuple(Utterance(speaker=s or "user", text=t) for s, t in turns[1:])
-            ctx = ctx.model_copy(update={"speaker": first_speaker, "events": ctx.events + extra})
+            who = {label: self._speaker(label, world_state) for label, _ in turns}
+            text = turns[0][1]
+            extra = tuple(Utterance(speaker=who[s], text=t) for s, t in turns[1:] if s)
+            first = who[turns[0][0]]
+            ctx = ctx.model_copy(update={"speaker": first, "events": ctx.events + extra})
         cue_failure = ""
         if self.cue_provider is not None:
             try:
@@ -265,6 +267,18 @@ class Verifier:
             since,
         )
         return run
+
+    def _speaker(self, label: str | None, world: WorldState) -> str:
+        """The person a turn label names: by id, by name, or by category ("mom" → a parent)."""
+        if label is None:
+            return "user"
+        people = world.people()
+        for person in people:
+            if label in (person.id.lower(), person.name.lower()):
+                return person.id
+        category = self.knowledge.canonical(label)
+        matches = [p for p in people if category is not None and p.category == category]
+        return matches[0].id if len(matches) == 1 else label
 
     def _expire(self, world: WorldState, layer: WorldState) -> None:
         """Hide facts older than their channel's maximum age, so they are asked for again.

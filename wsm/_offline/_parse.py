@@ -60,6 +60,7 @@ _SPATIAL = (
 )
 _CLAUSE_SPLIT = re.compile(r"\s*(?:,\s*)?\b(?:and then|and after that|then|and|after that)\b\s+")
 _SENTENCE_SPLIT = re.compile(r"(?<=[.!?;])\s+|\n+")
+_SPEAKER_LABEL = re.compile(r"(?:^|(?<=[.!?])\s+)([A-Za-z][\w\-]*(?: [A-Za-z][\w\-]*)?):\s+")
 _SPEAKER_TURN = re.compile(
     r"""(?P<speaker>[A-Za-z][\w\- ]{0,30}?)\s*(?::|\bsays\b|\bsaid\b|\basks\b)\s*["“'‘]"""
     r"""(?P<text>[^"”’]+)["”'’]""",
@@ -110,12 +111,18 @@ def normalise(text: str) -> str:
 def split_speakers(text: str) -> list[tuple[str | None, str]]:
     """Split ``Parent: "Turn off the TV." Child: "Keep it on."`` into (speaker, text) turns.
 
-    Text without quoted turns comes back as one turn with speaker ``None``.
+    Unquoted turns need at least two labels (``Doctor: continue. Patient: stop now.``), so that
+    "Note: the cup is hot" stays one utterance. Text without turns comes back as one turn with
+    speaker ``None``.
     """
     turns = [
         (m.group("speaker").strip().lower(), m.group("text")) for m in _SPEAKER_TURN.finditer(text)
     ]
-    if len(turns) < 1:
+    if not turns:
+        parts = _SPEAKER_LABEL.split(text.strip())
+        if len(parts) >= 5 and not parts[0].strip():
+            turns = [(parts[i].lower(), parts[i + 1].strip()) for i in range(1, len(parts) - 1, 2)]
+    if not turns:
         return [(None, text)]
     turns = [(re.sub(r"^(?:and|then|but)\s+", "", s), t) for s, t in turns]
     return [(s.removeprefix("the "), t) for s, t in turns]
