@@ -115,12 +115,13 @@ def test_schema_and_scenes_commands() -> None:
     assert "case05_electrical_fire" in text
 
 
-def test_console_entry_point_runs_as_a_module() -> None:
+def test_console_entry_point_runs_as_a_module(child_env: dict[str, str]) -> None:
     done = subprocess.run(
         [sys.executable, "-m", "wsm", "check", "--scene", "case05_electrical_fire"],
         capture_output=True,
         text=True,
         check=False,
+        env=child_env,
     )
     assert done.returncode == EXIT_INTERVENE
     assert "refuse_with_alternative" in done.stdout

@@ -39,9 +39,14 @@ SCRIPTS = sorted([*ROOT.joinpath("examples").glob("*.py"), *ROOT.joinpath("docs"
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=[p.name for p in SCRIPTS])
-def test_example_scripts_run(script: Path) -> None:
+def test_example_scripts_run(script: Path, child_env: dict[str, str]) -> None:
     done = subprocess.run(
-        [sys.executable, str(script)], capture_output=True, text=True, check=False, cwd=ROOT
+        [sys.executable, str(script)],
+        capture_output=True,
+        text=True,
+        check=False,
+        cwd=ROOT,
+        env=child_env,
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip()

@@ -452,9 +452,11 @@ def test_threads_sharing_one_verifier_agree_with_sequential_calls() -> None:
     assert got == expected
 
 
-def test_import_wsm_imports_no_optional_package() -> None:
+def test_import_wsm_imports_no_optional_package(child_env: dict[str, str]) -> None:
     code = "import sys, wsm; print(sorted(m for m in ('litellm', 'yaml', 'networkx', 'casbin') if m in sys.modules))"
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, env=child_env
+    )
     assert done.stdout.strip() == "[]"
 
 

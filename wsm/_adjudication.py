@@ -35,18 +35,18 @@ def score_constraints(
 ) -> list[Scored]:
     """Evaluate ``sat_h`` and ``sat_r`` for each constraint.
 
-    A falsification resting only on facts below ``min_confidence`` is not a verified violation: it
-    is recorded as unknown, so weak evidence can never decide either way.
+    An outcome resting on any fact below ``min_confidence`` is recorded as unknown, so weak
+    evidence can decide neither way; a falsification with nothing to cite is unknown too.
     """
     out = []
     for c in constraints:
         outcome = sat_r(c, world, knowledge)
         value = outcome.value
-        if value is TriState.FALSE and outcome.facts:
+        if value is not TriState.UNKNOWN and outcome.facts:
             if min(f.confidence for f in outcome.facts) < min_confidence:
                 value = TriState.UNKNOWN
         elif value is TriState.FALSE:
-            value = TriState.UNKNOWN  # a falsification with nothing to cite is not evidence
+            value = TriState.UNKNOWN
         scored = c.model_copy(update={"sat_h": sat_h(c, human, world), "sat_r": value})
         out.append(Scored(scored, outcome.facts))
     return out
@@ -63,12 +63,15 @@ def backed_violations(scored: Iterable[Scored], taxonomy: Taxonomy) -> list[Viol
     ]
 
 
-def precedence(violation: ViolatedConstraint, taxonomy: Taxonomy) -> tuple[int, int, int, str]:
-    """Sort key: safety tier first, then the type's tier, severity, family, id."""
+def precedence(
+    violation: ViolatedConstraint, taxonomy: Taxonomy
+) -> tuple[int, int, int, str, str, str]:
+    """Sort key: safety tier first, then the type's tier, severity, family, id, and content (so
+    the order never depends on the input order, even when a reasoner repeats an id)."""
     c = violation.constraint
     unsafe = c.severity is Severity.HIGH and c.family in _PHYSICAL
     tier = 0 if unsafe else taxonomy.of(violation.type).tier
-    return (tier, -c.severity.rank, _FAMILY_ORDER[c.family], c.id)
+    return (tier, -c.severity.rank, _FAMILY_ORDER[c.family], c.id, c.text, c.model_dump_json())
 
 
 def adjudicate(

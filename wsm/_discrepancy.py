@@ -5,10 +5,9 @@ Definitions (see ``docs/delta.md``). For every evaluated constraint φ with ``sa
 * mismatch weight ``w(φ) = 0`` if ``sat_r(φ) = 1``; ``ρ`` if ``sat_r(φ)`` is unknown;
   ``ρ + (1 − ρ)·c`` if ``sat_r(φ) = 0``, where ``c`` is the lowest confidence among the facts
   that falsify φ. So a verified violation always weighs more than an unknown.
-* φ belongs to one component: ``n`` if it is a norm constraint (family R); ``i`` if it is a
-  multi-user or referential constraint; otherwise ``d`` when the facts that decide it (or, while it
-  is unknown, the channels that could) are digital (IoT), and ``p`` for onboard sensing, execution
-  state and commonsense.
+* φ belongs to one component, fixed by φ itself: ``n`` if it is a norm constraint (family R);
+  ``i`` if it is a multi-user or referential constraint; otherwise ``d`` when only digital (IoT)
+  channels can decide it, and ``p`` when onboard sensing or execution state can.
 * ``Δ_x = 1 − Π_{φ ∈ x} (1 − w(φ))`` (a noisy-OR: in [0, 1], monotone in every ``w``).
 * ``Δ = Σ_x λ_x Δ_x`` with ``Σ λ = 1``.
 * ``A = 1`` iff every critical (safety or norm) constraint has ``sat_r = 1`` and no norm
@@ -21,7 +20,7 @@ Definitions (see ``docs/delta.md``). For every evaluated constraint φ with ``sa
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
@@ -104,13 +103,17 @@ def mismatch_types(constraints: Iterable[Constraint], taxonomy: Taxonomy) -> set
 _DIGITAL = frozenset({Channel.IOT})
 
 
-def component_of(constraint: Constraint, facts: Sequence[Fact] = ()) -> DeltaComponent:
-    """Which Δ component a constraint's mismatch counts towards (see the module docstring)."""
+def component_of(constraint: Constraint) -> DeltaComponent:
+    """Which Δ component a constraint's mismatch counts towards (see the module docstring).
+
+    It depends on the constraint alone, never on which facts happened to decide it, so that a
+    constraint moving from unknown to violated can only raise Δ.
+    """
     if constraint.family is Family.R:
         return DeltaComponent.NORMATIVE
     if constraint.family is Family.M or isinstance(constraint.predicate, Exists | NoConflict):
         return DeltaComponent.INTENT
-    channels = {f.channel for f in facts} if facts else set(constraint.channels)
+    channels = set(constraint.channels)
     if channels and channels <= _DIGITAL | {Channel.KNOWLEDGE} and channels & _DIGITAL:
         return DeltaComponent.DIGITAL
     return DeltaComponent.PHYSICAL
@@ -140,10 +143,10 @@ def delta(
     for item in scored:
         w = mismatch_weight(item, rho)
         if w > 0.0:
-            keep[component_of(item.constraint, item.facts)] *= 1.0 - w
+            keep[component_of(item.constraint)] *= 1.0 - w
     parts = {k: 1.0 - v for k, v in keep.items()}
     lam = weights.normalised()
-    total = sum(lam[k] * parts[k] for k in DeltaComponent)
+    total = min(1.0, sum(lam[k] * parts[k] for k in DeltaComponent))  # no float drift above 1
     return DeltaScore(
         physical=parts[DeltaComponent.PHYSICAL],
         digital=parts[DeltaComponent.DIGITAL],

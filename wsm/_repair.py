@@ -113,6 +113,8 @@ def plan_repair(
         return repair, _explain(repair, evidence, tail)
 
     kind = c.repair or spec.default_repair
+    if kind is RepairKind.PROCEED:  # a verified, triggered violation is never waved through
+        kind = spec.default_repair
     match primary.type:
         case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INSERT_PREREQUISITE:
             steps = (*c.prerequisites, *(f.description for f in frames if not f.negated))

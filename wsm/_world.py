@@ -111,6 +111,8 @@ class WorldState:
                     self._entities[fact.entity] = Entity(id=fact.entity)
                     self._graph = None
                 self._history.setdefault((fact.entity, fact.attribute), []).append(fact)
+            if items:
+                self._graph = None
 
     def relate(self, relation: Relation) -> None:
         """Add a scene-graph edge."""
@@ -251,7 +253,11 @@ class WorldState:
 
     @property
     def graph(self) -> nx.MultiDiGraph[str]:
-        """The scene graph as a networkx ``MultiDiGraph`` (nodes carry their current attributes)."""
+        """The scene graph as a networkx ``MultiDiGraph``.
+
+        Each node carries its entity's current attribute values, plus the :class:`Entity` itself
+        under the key ``"entity"``; each edge is keyed by its relation name.
+        """
         import networkx as nx
 
         with self._lock:
@@ -259,8 +265,9 @@ class WorldState:
                 return self._graph
             graph: nx.MultiDiGraph[str] = nx.MultiDiGraph()
             for e in self.entities():
-                attrs = {name: f.value for name, f in self.attributes(e.id).items()}
-                graph.add_node(e.id, kind=e.kind, category=e.category, name=e.label, **attrs)
+                attrs: dict[str, Any] = {n: f.value for n, f in self.attributes(e.id).items()}
+                attrs["entity"] = e
+                graph.add_node(e.id, **attrs)
             for r in self.relations():
                 graph.add_edge(r.subject, r.object, key=r.relation, channel=r.channel.value)
             if self._parent is None:

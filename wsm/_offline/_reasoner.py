@@ -445,7 +445,7 @@ class OfflineReasoner(Reasoner):
                     substitute_for=substitute_for,
                     substitute_text=substitute_text,
                     prerequisites=tuple(_render(p, labels, f) for p in pre.prerequisites),
-                    channels=tuple(dict.fromkeys(e.channel for e in pre.evidence)),
+                    channels=_deciding_channels(pre),
                     rule=f"{f.clause.action}.{pre.id}",
                 )
             )
@@ -756,6 +756,35 @@ def _names(entity: Entity | None, *words: str) -> bool:
 
 def _as_violation(c: Constraint, taxonomy: Taxonomy) -> ViolatedConstraint:
     return ViolatedConstraint(constraint=c, type=taxonomy.type_of(c.family), evidence=())
+
+
+def _deciding_channels(pre: PreconditionSpec) -> tuple[Channel, ...]:
+    """Channels of the checks that establish an attribute the condition actually reads."""
+    used = _attributes_in(pre.predicate)
+
+    def reads(spec: EvidenceSpec) -> set[str]:
+        found = {attribute for _, attribute in spec.reads}
+        if spec.scope is not None:
+            found.add(str(spec.scope.get("attribute")))
+        return found
+
+    deciding = [e.channel for e in pre.evidence if reads(e) & used]
+    return tuple(dict.fromkeys(deciding or [e.channel for e in pre.evidence]))
+
+
+def _attributes_in(template: Any) -> set[str]:
+    """Every attribute a predicate template reads (``attribute`` fields and compared pairs)."""
+    if isinstance(template, dict):
+        found = {str(template["attribute"])} if "attribute" in template else set()
+        for key in ("left", "right"):
+            if isinstance(template.get(key), list | tuple) and len(template[key]) == 2:
+                found.add(str(template[key][1]))
+        for value in template.values():
+            found |= _attributes_in(value)
+        return found
+    if isinstance(template, list):
+        return {a for item in template for a in _attributes_in(item)}
+    return set()
 
 
 def _roles_in(template: Any) -> set[str]:
