@@ -59,6 +59,9 @@ class Applicability(_Spec):
     categories: tuple[str, ...] = ()
     kinds: tuple[str, ...] = ()
     attributes: dict[str, Any] = Field(default_factory=dict)
+    speaker: bool | None = None
+    """When set, applies only if the filler is (``True``) or is not (``False``) the speaker:
+    someone asking for a photo of themselves has consented to it."""
     negate: bool = False
 
 

@@ -376,6 +376,22 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
     chunks: list[tuple[str | None, list[str]]] = [(None, [])]
     i = 0
     while i < len(words):
+        current = chunks[-1][1]
+        whole = next(
+            (
+                end
+                for end in range(len(words), i + 1, -1)
+                if any(
+                    knowledge.canonical(" ".join([*current[k:], *words[i:end]])) is not None
+                    for k in range(len(current))
+                )
+            ),
+            None,
+        )
+        if whole is not None:  # "something to drink" is one noun phrase, not "something" + "to"
+            current.extend(words[i:whole])
+            i = whole
+            continue
         for prep, role in preps:
             if words[i : i + len(prep)] == prep and (
                 i > 0 or chunks[-1][1] or role != _object_role(spec)

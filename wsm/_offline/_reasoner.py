@@ -63,6 +63,7 @@ class _Frame:
     index: int
     clause: Clause
     spec: ActionSpec
+    speaker: str = "user"
     refs: dict[str, Referent] = field(default_factory=dict)
     bindings: dict[str, str] = field(default_factory=dict)
 
@@ -186,7 +187,7 @@ class OfflineReasoner(Reasoner):
         excluded: tuple[str, ...],
     ) -> _Frame:
         spec = self.library.actions[clause.action]
-        frame = _Frame(index, clause, spec)
+        frame = _Frame(index, clause, spec, speaker)
         for role, role_spec in spec.roles.items():
             np = clause.roles.get(role)
             if np is None:
@@ -389,7 +390,9 @@ class OfflineReasoner(Reasoner):
         elif ref.category:
             categories = [ref.category]
         ok = True
-        if app.categories:
+        if app.speaker is not None:
+            ok = (ref.status == "speaker" or f.speaker in ref.ids) == app.speaker
+        if ok and app.categories:
             ok = any(self.knowledge.is_a(c, want) for c in categories for want in app.categories)
         if ok and app.kinds:
             kinds = [e.kind for i in ref.ids if (e := w.entity(i)) is not None] or [
