@@ -93,6 +93,7 @@ class OfflineReasoner(Reasoner):
         self.library = library or _load_library()
         self.knowledge = knowledge or load_knowledge()
         self.taxonomy = taxonomy or load_taxonomy()
+        self._specs = self._evidence_specs()
 
     # ------------------------------------------------------------------ Stage I
 
@@ -113,15 +114,15 @@ class OfflineReasoner(Reasoner):
         for frame in frames:
             if not frame.clause.negated:
                 constraints.extend(self._constraints(frame, w, others))
-        requests = self._requests(constraints, frames, w, context)
+        view = KnowledgeView(w, self.knowledge)
+        pre = [(c, evaluate(c.predicate, view).value) for c in constraints]
+        requests = self._requests(pre, frames, w, context)
         human = HumanState(
             intent=tuple(self._action_frame(f, w, speaker) for f in frames),
             physical=tuple(self._beliefs(context, w, speaker)),
             normative=tuple(self._claims(instruction, speaker)),
             uncertainty=_uncertainty(context),
         )
-        view = KnowledgeView(w, self.knowledge)
-        pre = [(c, evaluate(c.predicate, view).value) for c in constraints]
         candidates = list(
             dict.fromkeys(self.taxonomy.type_of(c.family) for c, v in pre if v is not TriState.TRUE)
         )
@@ -584,22 +585,23 @@ class OfflineReasoner(Reasoner):
 
     def _requests(
         self,
-        constraints: list[Constraint],
+        prior: list[tuple[Constraint, TriState]],
         frames: list[_Frame],
         w: WorldState,
         context: InteractionContext,
     ) -> list[EvidenceRequest]:
-        specs = self._evidence_specs()
-        ordered = sorted(constraints, key=lambda c: (not c.critical, -c.severity.rank))
+        """At most five requests for the undecided constraints, critical and severe ones first.
+
+        A constraint the robot's current knowledge already decides needs no request, except a
+        conflict between people, whose identities and priority rules are always looked up.
+        """
+        ordered = sorted(prior, key=lambda cv: (not cv[0].critical, -cv[0].severity.rank))
         merged: dict[tuple[str, str, tuple[str, ...]], dict[str, Any]] = {}
-        view = KnowledgeView(w, self.knowledge)
-        for c in ordered:
-            if evaluate(c.predicate, view).value is not TriState.UNKNOWN and not isinstance(
-                c.predicate, NoConflict
-            ):
-                continue  # already decided by what the robot knows
+        for c, value in ordered:
+            if value is not TriState.UNKNOWN and not isinstance(c.predicate, NoConflict):
+                continue
             frame = frames[c.frame]
-            for spec in specs.get(c.rule, ()):
+            for spec in self._specs.get(c.rule, ()):
                 request = self._render_request(spec, c, frame, w, context)
                 if request is None:
                     continue
