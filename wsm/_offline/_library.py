@@ -14,7 +14,7 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
 
 from .._enums import Channel, Family, RepairKind, Severity
 
@@ -149,13 +149,43 @@ class ActionLibrary(_Spec):
     """Applied to every action when other people have made requests."""
     polite: tuple[str, ...] = ()
     """Politeness and indirect-request prefixes stripped before parsing."""
+    _verbs: dict[str, list[tuple[tuple[str, ...], str]]] = PrivateAttr(default_factory=dict)
+    _polite: tuple[str, ...] = PrivateAttr(default=())
+
+    def model_post_init(self, _context: Any, /) -> None:
+        # Index verb phrases by their first word, longest first, so parsing looks at few phrases.
+        for name, spec in self.actions.items():
+            for phrase in spec.verbs:
+                tokens = tuple(phrase.split())
+                self._verbs.setdefault(tokens[0], []).append((tokens, name))
+        for phrases in self._verbs.values():
+            phrases.sort(key=lambda item: -len(item[0]))
+        self._polite = tuple(sorted(self.polite, key=len, reverse=True))
+
+    def verb_phrases(self, head: str) -> list[tuple[tuple[str, ...], str]]:
+        """``(tokens, action)`` for every verb phrase starting with ``head``, longest first."""
+        return self._verbs.get(head, [])
+
+    def verb_heads(self) -> frozenset[str]:
+        """Every word a verb phrase can start with."""
+        return frozenset(self._verbs)
+
+    def polite_prefixes(self) -> tuple[str, ...]:
+        """The politeness prefixes, longest first."""
+        return self._polite
 
     def extend(self, actions: dict[str, ActionSpec | dict[str, Any]]) -> ActionLibrary:
         """A new library with these actions added or replaced."""
-        merged = dict(self.actions)
+        merged: dict[str, Any] = dict(self.actions)
         for name, spec in actions.items():
             merged[name] = spec if isinstance(spec, ActionSpec) else ActionSpec.model_validate(spec)
-        return self.model_copy(update={"actions": merged})
+        return ActionLibrary(
+            version=self.version,
+            actions=merged,
+            needs=self.needs,
+            multi_user=self.multi_user,
+            polite=self.polite,
+        )
 
 
 @cache

@@ -172,13 +172,6 @@ def _is_statement(part: str) -> bool:
     return bool(re.match(r"^(?:i|i'm|im|it's|its|it is|there|we|we're|this|that's|the)\b", part))
 
 
-def _verb_index(library: ActionLibrary) -> list[tuple[list[str], str]]:
-    index = [
-        (phrase.split(), name) for name, spec in library.actions.items() for phrase in spec.verbs
-    ]
-    return sorted(index, key=lambda item: -len(item[0]))
-
-
 def _clauses(sentence: str, library: ActionLibrary) -> list[str]:
     pieces = _CLAUSE_SPLIT.split(sentence)
     out: list[str] = []
@@ -203,11 +196,11 @@ def _starts_with_verb(text: str, library: ActionLibrary) -> bool:
             return True
     if words[0] in ("use", "using"):
         return True
-    return any(_base(words[0]) == phrase[0] for phrase, _ in _verb_index(library))
+    return _base(words[0]) in library.verb_heads()
 
 
 def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
-    prefixes = sorted(library.polite, key=len, reverse=True)
+    prefixes = library.polite_prefixes()
     changed = True
     stripped = False
     while changed:
@@ -264,7 +257,8 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         instrument, text = used.group(1), used.group(2)
     words = [_base(w) if i == 0 else w for i, w in enumerate(text.split())]
     best: tuple[float, Clause] | None = None
-    for phrase, action in _verb_index(library):
+    for tokens, action in library.verb_phrases(words[0]) if words else ():
+        phrase = list(tokens)
         match = _match_verb(words, phrase)
         if match is None:
             continue
@@ -305,7 +299,7 @@ def _purpose(
     only when a verb follows ("to let air in", not "to the kitchen").
     """
     role_preps = {p for r in spec.roles.values() for p in r.preps}
-    verbs = {phrase[0] for phrase, _ in _verb_index(library)} | {"let", "get", "make", "keep"}
+    verbs = library.verb_heads() | {"let", "get", "make", "keep"}
     for i in range(1, len(words)):
         for marker in _PURPOSE_MARKERS:
             m = marker.split()
