@@ -55,6 +55,7 @@ class Knowledge(BaseModel):
     adjectives: dict[str, Adjective] = Field(default_factory=dict)
     _words: dict[str, str] = PrivateAttr(default_factory=dict)
     _ancestry: dict[str, frozenset[str]] = PrivateAttr(default_factory=dict)
+    _lineage: dict[str, tuple[str, ...]] = PrivateAttr(default_factory=dict)
 
     def model_post_init(self, _context: Any, /) -> None:
         for name, spec in self.categories.items():
@@ -75,21 +76,29 @@ class Knowledge(BaseModel):
 
     def ancestors(self, category: str) -> frozenset[str]:
         """The category and everything it is a kind of (transitively)."""
-        cached = self._ancestry
-        if category in cached:
-            return cached[category]
-        seen: set[str] = set()
-        stack = [category]
-        while stack:
-            current = stack.pop()
-            if current in seen:
-                continue
-            seen.add(current)
-            spec = self.categories.get(current)
-            if spec is not None:
-                stack.extend(spec.is_a)
-        result = frozenset(seen)
-        cached[category] = result
+        cached = self._ancestry.get(category)
+        if cached is None:
+            cached = self._ancestry[category] = frozenset(self.lineage(category))
+        return cached
+
+    def lineage(self, category: str) -> tuple[str, ...]:
+        """The category, then its ancestors breadth-first (nearest first, so specific wins)."""
+        cached = self._lineage.get(category)
+        if cached is not None:
+            return cached
+        order: list[str] = []
+        frontier = [category]
+        while frontier:
+            nxt: list[str] = []
+            for name in frontier:
+                if name in order:
+                    continue
+                order.append(name)
+                spec = self.categories.get(name)
+                if spec is not None:
+                    nxt.extend(spec.is_a)
+            frontier = nxt
+        result = self._lineage[category] = tuple(order)
         return result
 
     def is_a(self, category: str, ancestor: str) -> bool:
@@ -98,7 +107,7 @@ class Knowledge(BaseModel):
 
     def kind_of(self, category: str) -> str:
         """The coarse entity kind a category implies."""
-        for name in _by_depth(self, category):
+        for name in self.lineage(category):
             spec = self.categories.get(name)
             if spec is not None and spec.kind != "object":
                 return spec.kind
@@ -106,7 +115,7 @@ class Knowledge(BaseModel):
 
     def default(self, category: str, attribute: str) -> tuple[Any, str] | None:
         """The default value of ``attribute`` for a category and the category that sets it."""
-        for name in _by_depth(self, category):
+        for name in self.lineage(category):
             spec = self.categories.get(name)
             if spec is not None and attribute in spec.defaults:
                 return spec.defaults[attribute], name
@@ -125,23 +134,6 @@ class Knowledge(BaseModel):
         for word, adj in (adjectives or {}).items():
             adjs[word] = adj if isinstance(adj, Adjective) else Adjective(**adj)
         return Knowledge(categories=cats, adjectives=adjs)
-
-
-def _by_depth(knowledge: Knowledge, category: str) -> list[str]:
-    """The category then its ancestors, nearest first (so specific defaults win)."""
-    order: list[str] = []
-    frontier = [category]
-    while frontier:
-        nxt: list[str] = []
-        for name in frontier:
-            if name in order:
-                continue
-            order.append(name)
-            spec = knowledge.categories.get(name)
-            if spec is not None:
-                nxt.extend(spec.is_a)
-        frontier = nxt
-    return order
 
 
 def _singulars(word: str) -> Iterable[str]:

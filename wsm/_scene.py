@@ -189,6 +189,23 @@ def _fact(
     )
 
 
+def _place(
+    world: WorldState, subject: str, place: str | None, channel: Channel, source: str, t: float
+) -> None:
+    """Record where something is (``located_in``), if the scene says."""
+    if place:
+        world.relate(
+            Relation(
+                subject=subject,
+                relation="located_in",
+                object=place,
+                channel=channel,
+                source=source,
+                timestamp=t,
+            )
+        )
+
+
 def scene_from_dict(data: dict[str, Any], knowledge: Knowledge | None = None) -> LoadedScene:
     """Build a :class:`LoadedScene` from a parsed scene document."""
     try:
@@ -236,17 +253,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
                 _fact(obj.id, attribute, hidden.value, hidden.channel, hidden.probes[0].lower(), t)
             )
             latent.setdefault(hidden.channel, {})[(obj.id, attribute)] = hidden.probes
-        if obj.located_in:
-            world.relate(
-                Relation(
-                    subject=obj.id,
-                    relation="located_in",
-                    object=obj.located_in,
-                    channel=Channel.PERCEPTION,
-                    source="camera",
-                    timestamp=t,
-                )
-            )
+        _place(world, obj.id, obj.located_in, Channel.PERCEPTION, "camera", t)
     for dev in scene.devices:
         category = category_of(dev.category, dev.id)
         world.add_entity(
@@ -263,17 +270,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             world.observe(
                 _fact(dev.id, "operations", list(dev.operations), Channel.IOT, "inventory", t)
             )
-        if dev.located_in:
-            world.relate(
-                Relation(
-                    subject=dev.id,
-                    relation="located_in",
-                    object=dev.located_in,
-                    channel=Channel.IOT,
-                    source="inventory",
-                    timestamp=t,
-                )
-            )
+        _place(world, dev.id, dev.located_in, Channel.IOT, "inventory", t)
     for attribute, value in scene.execution.items():
         execution.append(_fact("robot", attribute, value, Channel.EXECUTION, "executive", t))
     for user in scene.users:
@@ -300,17 +297,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             _fact(user.id, a, v, Channel.STAKEHOLDER, "records", t)
             for a, v in user.attributes.items()
         )
-        if user.located_in:
-            world.relate(
-                Relation(
-                    subject=user.id,
-                    relation="located_in",
-                    object=user.located_in,
-                    channel=Channel.PERCEPTION,
-                    source="camera",
-                    timestamp=t,
-                )
-            )
+        _place(world, user.id, user.located_in, Channel.PERCEPTION, "camera", t)
     for pol in scene.policies:
         world.add_entity(
             Entity(
