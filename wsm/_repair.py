@@ -13,10 +13,10 @@ import json
 from collections.abc import Sequence
 
 from ._constraints import evaluate
-from ._enums import Family, MismatchType, RepairKind, Severity, TriState
+from ._enums import MismatchType, RepairKind, Severity, TriState
 from ._knowledge import Knowledge
 from ._model import ActionFrame, Constraint, Fact, Repair, ViolatedConstraint
-from ._predicates import Exists, NoConflict
+from ._predicates import Exists
 from ._world import WorldView
 from .taxonomy import Taxonomy
 
@@ -327,8 +327,3 @@ def _escalate(v: ViolatedConstraint, frames: Sequence[ActionFrame]) -> Repair:
         question="Shall I call the person in charge to resolve this?",
         alternatives=("pause and notify the responsible authority",),
     )
-
-
-def is_multi_user(c: Constraint) -> bool:
-    """True for conflict constraints (used by callers that group by family)."""
-    return c.family is Family.M or isinstance(c.predicate, NoConflict)
