@@ -573,3 +573,19 @@ def test_recording_verifier_keeps_every_verdict() -> None:
         "Turn off the light.",
         "Turn on the light.",
     ]
+
+
+def test_a_severity_policy_decides_the_high_severity_pathway() -> None:
+    """Alg. 3's AssessSeverity is a hook: a host may treat any mismatch near a child as severe."""
+    from wsm.typing import worst_severity
+
+    def cautious(violations: object, world: object) -> wsm.Severity:
+        return wsm.Severity.HIGH
+
+    scene = wsm.load_scene("case01_toy_cup")
+    default = wsm.Verifier(scene.providers).check("Put the toy into the cup.", scene.world)
+    strict = wsm.Verifier(scene.providers, severity=cautious).check("Put the toy into the cup.", scene.world)
+    assert default.repair.kind is wsm.RepairKind.CLARIFY
+    assert default.severity is worst_severity(default.violated, scene.world) is wsm.Severity.MEDIUM
+    assert strict.severity is wsm.Severity.HIGH
+    assert strict.repair.kind is wsm.RepairKind.REFUSE_WITH_ALTERNATIVE

@@ -69,6 +69,7 @@ def plan_repair(
     taxonomy: Taxonomy,
     *,
     triggered: bool,
+    severity: Severity = Severity.NONE,
     unmapped: Sequence[str] = (),
 ) -> tuple[Repair, str]:
     """Choose the repair for a check and explain it, citing the evidence."""
@@ -88,7 +89,6 @@ def plan_repair(
     primary = ranked[0]
     c = primary.constraint
     spec = taxonomy.of(primary.type)
-    severity = max(v.constraint.severity for v in ranked)
     evidence = _cites(primary.evidence)
     assumed = c.text.rstrip(".")
     because = f'it assumes "{assumed[0].lower()}{assumed[1:]}", but {evidence}.'

@@ -18,7 +18,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field
 
 from ._adjudication import adjudicate, backed_violations, score_constraints
-from ._discrepancy import DeltaWeights, Scored, admissible, delta, severity_of, threshold
+from ._discrepancy import DeltaWeights, Scored, admissible, delta, threshold
 from ._enums import Channel, DeltaComponent, RepairKind, Severity, TriState
 from ._errors import ConfigurationError, InputError
 from ._evidence import CueProvider, EvidenceProvider, aacquire, acquire
@@ -41,6 +41,7 @@ from ._reasoner import Reasoner, WorldSummary
 from ._repair import plan_repair
 from ._world import WorldState
 from .taxonomy import Taxonomy, load_taxonomy
+from .typing import Clock, SeverityPolicy, worst_severity
 
 __all__ = ["Verifier", "VerifierConfig"]
 
@@ -94,6 +95,8 @@ class Verifier:
         cue_provider: optional source of non-verbal cues.
         registry: extra name → factory mapping for providers and reasoners.
         clock: the time source used for fact ages (seconds); defaults to :func:`time.time`.
+        severity: how to assess the severity of verified violations (Alg. 3's AssessSeverity);
+            defaults to the worst severity the violated constraints declare.
     """
 
     def __init__(
@@ -105,7 +108,8 @@ class Verifier:
         knowledge: Knowledge | None = None,
         cue_provider: CueProvider | None = None,
         registry: dict[str, Any] | None = None,
-        clock: Any = None,
+        clock: Clock | None = None,
+        severity: SeverityPolicy | None = None,
     ) -> None:
         from .backends import resolve_provider, resolve_reasoner
 
@@ -126,7 +130,8 @@ class Verifier:
         if not isinstance(self.reasoner, Reasoner):
             raise ConfigurationError(f"{reasoner!r} is not a Reasoner")
         self.cue_provider = cue_provider
-        self._clock = clock or time.time
+        self._clock: Clock = clock or time.time
+        self._severity: SeverityPolicy = severity or worst_severity
 
     # ------------------------------------------------------------------ lifecycle
 
@@ -451,6 +456,7 @@ class Verifier:
             for s in scored
             if s.constraint.sat_h is TriState.TRUE and s.constraint.sat_r is TriState.UNKNOWN
         ]
+        severity = self._severity(ranked, view) if ranked else Severity.NONE
         repair, explanation = plan_repair(
             ranked,
             unverified,
@@ -459,6 +465,7 @@ class Verifier:
             self.knowledge,
             self.taxonomy,
             triggered=score.triggered,
+            severity=severity,
             unmapped=hypothesis.unmapped,
         )
         run.step("repair", f"{repair.kind.value}", since)
@@ -471,7 +478,7 @@ class Verifier:
             violated=tuple(ranked),
             failed_assumptions=tuple(v.constraint.text for v in ranked),
             unverifiable=tuple(c.text for c in unverified),
-            severity=severity_of(v.constraint for v in ranked) if ranked else Severity.NONE,
+            severity=severity,
             repair=repair,
             explanation=explanation,
             delta=score,
