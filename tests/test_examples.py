@@ -93,3 +93,52 @@ def test_docs_python_blocks_print_what_they_claim(
     claimed = _trailing_comments(code)
     if claimed:
         assert printed == claimed
+
+
+def _console_runs(path: Path) -> list[tuple[str, list[str]]]:
+    """``$ PYTHONPATH=. python …`` commands in console blocks, with the output shown under them."""
+    runs = []
+    for block in re.findall(r"```console\n(.*?)```", path.read_text(encoding="utf-8"), flags=re.S):
+        lines = block.rstrip("\n").splitlines()
+        if (
+            len(lines) > 1
+            and lines[0].startswith("$ PYTHONPATH=. python ")
+            and all(not line.startswith("$") for line in lines[1:])
+        ):
+            runs.append((lines[0][len("$ PYTHONPATH=. python ") :], lines[1:]))
+    return runs
+
+
+CONSOLE = [
+    (doc.name, cmd, out)
+    for doc in sorted(ROOT.joinpath("docs").glob("*.md"))
+    for cmd, out in _console_runs(doc)
+]
+
+
+@pytest.mark.parametrize(
+    ("doc", "command", "shown"), CONSOLE, ids=[f"{d}:{c}" for d, c, _ in CONSOLE]
+)
+def test_docs_console_output_is_what_the_command_prints(
+    doc: str, command: str, shown: list[str], child_env: dict[str, str]
+) -> None:
+    done = subprocess.run(
+        [sys.executable, *command.split()],
+        capture_output=True,
+        text=True,
+        check=False,
+        cwd=ROOT,
+        env=child_env,
+    )
+    printed = done.stdout.rstrip("\n").splitlines()
+    if "..." in shown:  # an excerpt: each run of shown lines appears, in order, unchanged
+        at = 0
+        for run in "\n".join(shown).split("..."):
+            part = [line for line in run.strip("\n").splitlines()]
+            if not part:
+                continue
+            starts = [i for i in range(at, len(printed)) if printed[i : i + len(part)] == part]
+            assert starts, f"not printed: {part}"
+            at = starts[0] + len(part)
+    else:
+        assert printed == shown

@@ -584,7 +584,9 @@ def test_a_severity_policy_decides_the_high_severity_pathway() -> None:
 
     scene = wsm.load_scene("case01_toy_cup")
     default = wsm.Verifier(scene.providers).check("Put the toy into the cup.", scene.world)
-    strict = wsm.Verifier(scene.providers, severity=cautious).check("Put the toy into the cup.", scene.world)
+    strict = wsm.Verifier(scene.providers, severity=cautious).check(
+        "Put the toy into the cup.", scene.world
+    )
     assert default.repair.kind is wsm.RepairKind.CLARIFY
     assert default.severity is worst_severity(default.violated, scene.world) is wsm.Severity.MEDIUM
     assert strict.severity is wsm.Severity.HIGH

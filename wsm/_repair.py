@@ -122,9 +122,9 @@ def plan_repair(
             message = f"{because[0].upper()}{because[1:]} I will {first} first, then {doing}."
             repair = Repair(kind=kind, message=message, inserted_steps=steps)
         case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INFORM_NO_ACTION:
-            message = f"No action needed: {because} Nothing to {doing}."
+            message = f"No action needed: {because}"
             repair = Repair(kind=kind, message=message)
-        case MismatchType.NORM:
+        case MismatchType.NORM if kind is RepairKind.REQUEST_PERMISSION:
             message = f"I should not {doing} without permission: {because}"
             repair = Repair(
                 kind=kind,
@@ -136,8 +136,6 @@ def plan_repair(
             repair = _which(c.predicate, primary, world)
         case MismatchType.MULTI_USER:
             repair = _coordinate(primary, frames, world)
-            if repair.kind is RepairKind.ESCALATE:
-                kind = RepairKind.ESCALATE
         case _:
             verb = "I won't" if kind is RepairKind.REFUSE_WITH_ALTERNATIVE else "I can't"
             message = f"{verb} {doing} as asked: {because}"
