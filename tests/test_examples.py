@@ -134,7 +134,7 @@ def test_docs_console_output_is_what_the_command_prints(
     if "..." in shown:  # an excerpt: each run of shown lines appears, in order, unchanged
         at = 0
         for run in "\n".join(shown).split("..."):
-            part = [line for line in run.strip("\n").splitlines()]
+            part = run.strip("\n").splitlines()
             if not part:
                 continue
             starts = [i for i in range(at, len(printed)) if printed[i : i + len(part)] == part]
