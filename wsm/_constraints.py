@@ -189,15 +189,17 @@ def matching_entities(
         if flt.kinds and entity.kind not in flt.kinds:
             continue
         named = bool(flt.names) and _named(entity, flt.names)
-        if flt.categories and not named and not _in_categories(entity, flt.categories, knowledge):
-            continue
-        if not flt.categories and flt.names and not named:
-            continue
-        if flt.attributes and not all(
-            _test("eq", getattr(_known(world, entity.id, a), "value", None), v) is TriState.TRUE
+        holds = bool(flt.contents) and _holds(entity, flt.contents, world)
+        if flt.categories or flt.names or flt.contents:
+            typed = bool(flt.categories) and _in_categories(entity, flt.categories, knowledge)
+            if not (named or holds or typed):
+                continue
+        if flt.attributes and any(
+            (fact := _known(world, entity.id, a)) is not None
+            and _test("eq", fact.value, v) is TriState.FALSE
             for a, v in flt.attributes.items()
         ):
-            continue
+            continue  # known to differ; an unknown attribute might still match
         out.append(entity)
     if flt.most_specific:
         by_name = [e for e in out if _named(e, flt.names)] if flt.names else []
@@ -206,14 +208,21 @@ def matching_entities(
     return sorted(out, key=lambda e: e.id)
 
 
+def _holds(entity: Entity, contents: Iterable[str], world: WorldView) -> bool:
+    fact = _known(world, entity.id, "contains")
+    return fact is not None and str(fact.value).strip().lower() in {c.lower() for c in contents}
+
+
 def _named(entity: Entity, names: Iterable[str]) -> bool:
     own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
     return any(n.lower() in own for n in names)
 
 
 def _in_categories(entity: Entity, categories: Iterable[str], k: Knowledge | None) -> bool:
+    """Category membership through the hierarchy; an entity's kind counts as a category too, so
+    a device of a category nobody listed ("toaster") is still a device."""
     own = entity.category or entity.id
-    names = k.ancestors(own) if k is not None else frozenset({own})
+    names = (k.ancestors(own) if k is not None else frozenset({own})) | {entity.kind}
     return any(c in names for c in categories)
 
 
@@ -257,12 +266,21 @@ def _none_match(p: NoneMatch, w: WorldView, k: Knowledge | None) -> Outcome:
         scope = [e for e in scope if e.id in near]
     seen: list[Fact] = []
     missing: list[tuple[str, str]] = []
+    tests = [(p.attribute, p.op, p.value), *((t.attribute, t.op, t.value) for t in p.fallbacks)]
     for entity in scope:
-        fact = _known(w, entity.id, p.attribute)
-        if fact is None:
+        decided = next(
+            (
+                (f, op, value)
+                for attribute, op, value in tests
+                if (f := _known(w, entity.id, attribute)) is not None
+            ),
+            None,
+        )
+        if decided is None:
             missing.append((entity.id, p.attribute))
             continue
-        verdict = _test(p.op, fact.value, p.value)
+        fact, op, value = decided
+        verdict = _test(op, fact.value, value)
         if verdict is TriState.TRUE:
             return Outcome(TriState.FALSE, (fact,))
         if verdict is TriState.UNKNOWN:
@@ -308,7 +326,7 @@ def _no_conflict(p: NoConflict, w: WorldView) -> Outcome:
         clash = any(
             mine.entity == theirs.entity
             and mine.attribute == theirs.attribute
-            and _norm(mine.value) != _norm(theirs.value)
+            and (_norm(mine.value) == _norm(theirs.value)) is (theirs.negated != mine.negated)
             for mine in p.effects
             for theirs in other.effects
         )

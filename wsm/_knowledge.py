@@ -69,10 +69,21 @@ class Knowledge(BaseModel):
         """The category a word (or its singular) names, if any."""
         words = self._words
         text = word.strip().lower()
-        for candidate in (text, *_singulars(text)):
+        for candidate in (text, *singulars(text)):
             if candidate in words:
                 return words[candidate]
         return None
+
+    def classify(self, name: str) -> str | None:
+        """The category of a thing called ``name``: its own word, else its head noun, the last
+        words of a compound ("cardboard box" → box, "bedside table lamp" → light)."""
+        found = self.canonical(name)
+        words = name.strip().lower().replace("_", " ").split()
+        for start in range(1, len(words)):
+            if found is not None:
+                break
+            found = self.canonical(" ".join(words[start:]))
+        return found
 
     def ancestors(self, category: str) -> frozenset[str]:
         """The category and everything it is a kind of (transitively)."""
@@ -136,7 +147,8 @@ class Knowledge(BaseModel):
         return Knowledge(categories=cats, adjectives=adjs)
 
 
-def _singulars(word: str) -> Iterable[str]:
+def singulars(word: str) -> Iterable[str]:
+    """Candidate singular forms of a (possibly plural) word, most likely first."""
     if word.endswith("ies") and len(word) > 4:
         yield word[:-3] + "y"
     if word.endswith(("ches", "shes", "sses", "xes", "oes")):

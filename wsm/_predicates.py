@@ -18,6 +18,7 @@ __all__ = [
     "AnyOf",
     "AttrCompare",
     "AttrIs",
+    "AttrTest",
     "Effect",
     "EntityFilter",
     "Exists",
@@ -85,6 +86,8 @@ class EntityFilter(_Predicate):
     exclude: tuple[str, ...] = ()
     names: tuple[str, ...] = ()
     """Also match entities whose id, name or alias is one of these words."""
+    contents: tuple[str, ...] = ()
+    """Also match containers whose ``contains`` attribute is one of these ("the coffee")."""
     near: str | None = None
     """Only entities related to this one (spatial references such as "beside the sink")."""
     most_specific: bool = False
@@ -101,12 +104,22 @@ class Exists(_Predicate):
     unique: bool = True
 
 
+class AttrTest(_Predicate):
+    """One attribute test, ``attribute <op> value``, applied to each entity in a scope."""
+
+    attribute: str
+    op: Op = "eq"
+    value: JsonValue = True
+
+
 class NoneMatch(_Predicate):
     """No entity in scope has ``attribute <op> value`` (e.g. no live electrical source near a fire).
 
     Scope is the entities matching ``filter``, restricted to those related to ``near`` (either
-    direction, or in the same room) when it is set. ``empty`` is the result when the scope is empty;
-    safety rules set it to ``unknown`` so that knowing of nothing is never read as "safe".
+    direction, or in the same room) when it is set. ``fallbacks`` are further tests of the same
+    property, used in order when the entity's ``attribute`` is unknown (a device that reports
+    ``power`` but not ``energized``). ``empty`` is the result when the scope is empty; safety rules
+    set it to ``unknown`` so that knowing of nothing is never read as "safe".
     """
 
     kind: Literal["none_match"] = "none_match"
@@ -114,16 +127,19 @@ class NoneMatch(_Predicate):
     attribute: str
     op: Op = "eq"
     value: JsonValue = True
+    fallbacks: tuple[AttrTest, ...] = ()
     near: str | None = None
     empty: TriState = TriState.TRUE
 
 
 class Effect(_Predicate):
-    """A state an action brings about: ``entity.attribute = value``."""
+    """A state an action brings about: ``entity.attribute = value``; ``negated`` for a state
+    someone wants avoided ("don't turn on the light": not ``light.power = on``)."""
 
     entity: str
     attribute: str
     value: JsonValue
+    negated: bool = False
 
 
 class OtherRequest(_Predicate):

@@ -80,7 +80,7 @@ def plan_repair(
             found = "; ".join(v.constraint.text.rstrip(".") for v in ranked)
             note += f" A mismatch was found but is below the trigger threshold: {found}."
         if unverified:
-            texts = "; ".join(c.text.rstrip(".") for c in unverified)
+            texts = "; ".join(dict.fromkeys(c.text.rstrip(".") for c in unverified))
             note += f" Not verified, judged low-risk: {texts}."
         message = f"Proceeding: {doing}."
         return Repair(kind=RepairKind.PROCEED, message=message), message + note
@@ -178,7 +178,7 @@ def _unverified(
     ordered = sorted(unverified, key=lambda c: (not c.critical, -c.severity.rank, c.id))
     top = ordered[0]
     kind = taxonomy.for_family(top.family).unverified_repair
-    texts = "; ".join(c.text.rstrip(".") for c in ordered[:3])
+    texts = "; ".join(list(dict.fromkeys(c.text.rstrip(".") for c in ordered))[:3])
     message = f"Before I {doing}, I could not verify: {texts}."
     question = (
         f"May I {doing}? I need consent or authorisation on record."

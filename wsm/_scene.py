@@ -10,12 +10,22 @@ revealed only by their named probe (a cup's fill level by ``Weigh``).
 from __future__ import annotations
 
 import json
+import math
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from ._enums import Channel, MismatchType, RepairKind
 from ._errors import SceneError
@@ -29,23 +39,62 @@ __all__ = ["LoadedScene", "Scene", "bundled_scenes", "load_scene", "scene_from_d
 
 SCENE_VERSION = 1
 
+ROBOT_ID = "robot"
+"""The id of the entity every scene adds for the robot itself (reserved)."""
+
+CueName = Literal["hesitation", "gaze_shift", "prosody", "confusion", "low_trust", "agreement"]
+"""The cue names :class:`~wsm.Cue` accepts (kept equal to it by the tests)."""
+
+_PROVIDER_CHANNELS = (
+    Channel.PERCEPTION,
+    Channel.IOT,
+    Channel.EXECUTION,
+    Channel.POLICY,
+    Channel.STAKEHOLDER,
+)
+"""The channels a scene has a provider for (what a latent attribute can be held by)."""
+
+
+def _not_blank(value: str) -> str:
+    if not value.strip():
+        raise ValueError("must not be blank")
+    return value
+
+
+def _a(word: str) -> str:
+    return f"{'an' if word[0] in 'aeiou' else 'a'} {word}"
+
+
+Name = Annotated[str, Field(min_length=1), AfterValidator(_not_blank)]
+"""A non-blank string: an entity id, an attribute or relation name, a speaker, a probe."""
+
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 class Latent(_Strict):
     """An attribute only a named probe reveals."""
 
     value: Any
-    probes: list[str] = Field(min_length=1)
+    probes: list[Name] = Field(min_length=1)
     channel: Channel = Channel.PERCEPTION
+
+    @field_validator("channel")
+    @classmethod
+    def _held_by_a_provider(cls, value: Channel) -> Channel:
+        if value not in _PROVIDER_CHANNELS:
+            allowed = ", ".join(c.value for c in _PROVIDER_CHANNELS)
+            raise ValueError(
+                f"a latent attribute must be held by a scene provider: one of {allowed}"
+            )
+        return value
 
 
 class SceneObject(_Strict):
     """An object, room, sign or substance the robot can see."""
 
-    id: str = Field(min_length=1)
+    id: Name
     category: str = ""
     name: str = ""
     kind: str | None = None
@@ -53,17 +102,17 @@ class SceneObject(_Strict):
     attributes: dict[str, Any] = Field(default_factory=dict)
     """Visible attributes (perceived, in the initial W_r)."""
     latent: dict[str, Latent] = Field(default_factory=dict)
-    located_in: str | None = None
+    located_in: Name | None = None
     confidence: float = Field(default=0.95, ge=0.0, le=1.0)
 
 
 class SceneDevice(_Strict):
     """A connected device: its inventory entry is known; its state is read over IoT."""
 
-    id: str = Field(min_length=1)
+    id: Name
     category: str = ""
     name: str = ""
-    located_in: str | None = None
+    located_in: Name | None = None
     state: dict[str, Any] = Field(default_factory=dict)
     operations: list[str] = Field(default_factory=list)
     source: str = ""
@@ -72,20 +121,20 @@ class SceneDevice(_Strict):
 class SceneUser(_Strict):
     """A person present (or known) with identity and role from the stakeholder records."""
 
-    id: str = Field(min_length=1)
+    id: Name
     category: str = "person"
     name: str = ""
     role: str | None = None
     identity_verified: bool = True
     present: bool = True
-    located_in: str | None = None
+    located_in: Name | None = None
     attributes: dict[str, Any] = Field(default_factory=dict)
 
 
 class ScenePolicy(_Strict):
     """A rule or policy record (household rule, venue policy, ward protocol)."""
 
-    id: str = Field(min_length=1)
+    id: Name
     name: str = ""
     domain: str = "household"
     attributes: dict[str, Any] = Field(default_factory=dict)
@@ -94,8 +143,8 @@ class ScenePolicy(_Strict):
 class SceneRecord(_Strict):
     """Any other fact held by a provider: consent records, calendars, forecasts, readings."""
 
-    entity: str
-    attribute: str
+    entity: Name
+    attribute: Name
     value: Any
     channel: Channel
     source: str = ""
@@ -105,30 +154,45 @@ class SceneRecord(_Strict):
 class SceneRelation(_Strict):
     """A visible relation between two scene entities."""
 
-    subject: str
-    relation: str
-    object: str
+    subject: Name
+    relation: Name
+    object: Name
 
 
 class SceneEvent(_Strict):
     """One interaction event: an utterance, a correction or a cue."""
 
     type: Literal["utterance", "correction", "cue"] = "utterance"
-    speaker: str = "user"
+    speaker: Name = "user"
     text: str = ""
-    cue: str | None = None
-    confidence: float = 1.0
+    cue: CueName | None = None
+    """Required on a cue event, not allowed on the others."""
+    confidence: float = Field(default=1.0, ge=0.0, le=1.0)
     time: float = 0.0
-    excludes: list[str] = Field(default_factory=list)
+    excludes: list[Name] = Field(default_factory=list)
+    """Entity ids a correction rejects (corrections only)."""
+
+    @model_validator(mode="after")
+    def _fields_fit_the_type(self) -> SceneEvent:
+        if self.type == "cue":
+            if self.cue is None:
+                raise ValueError("a cue event needs a cue")
+        elif self.cue is not None:
+            raise ValueError(f"only a cue event takes a cue (this is {_a(self.type)} event)")
+        if self.type != "cue" and not self.text.strip():
+            raise ValueError(f"{_a(self.type)} event needs a non-blank text")
+        if self.excludes and self.type != "correction":
+            raise ValueError(f"only a correction takes excludes (this is {_a(self.type)} event)")
+        return self
 
 
 class SceneContext(_Strict):
     """Who speaks, what was said before, and trust."""
 
-    speaker: str = "user"
+    speaker: Name = "user"
     events: list[SceneEvent] = Field(default_factory=list)
     trust: float = Field(default=1.0, ge=0.0, le=1.0)
-    attended: list[str] = Field(default_factory=list)
+    attended: list[Name] = Field(default_factory=list)
 
 
 class Expectation(_Strict):
@@ -156,6 +220,153 @@ class Scene(_Strict):
     records: list[SceneRecord] = Field(default_factory=list)
     context: SceneContext = Field(default_factory=SceneContext)
     expect: Expectation | None = None
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Scene:
+        """Ids unique, values finite, references defined, no ``located_in`` cycle."""
+        for problem in _problems(self):
+            raise ValueError(problem)
+        return self
+
+
+def _seg(part: object) -> str:
+    """One step of a location (``objects.0.attributes.size_cm``), quoted when it is not plain."""
+    text = str(part)
+    if isinstance(part, int) or (text and text.isprintable() and "." not in text):
+        return text
+    return repr(text)
+
+
+def _members(
+    scene: Scene,
+) -> Iterator[tuple[str, SceneObject | SceneDevice | SceneUser | ScenePolicy]]:
+    """``("objects.0", object)`` for every entity the scene declares, in document order."""
+    groups: dict[str, Sequence[SceneObject | SceneDevice | SceneUser | ScenePolicy]] = {
+        "objects": scene.objects,
+        "devices": scene.devices,
+        "users": scene.users,
+        "policies": scene.policies,
+    }
+    for group, items in groups.items():
+        for i, item in enumerate(items):
+            yield f"{group}.{i}", item
+
+
+def _placements(scene: Scene) -> Iterator[tuple[str, str, str]]:
+    """``(where, entity, place)`` for every ``located_in``: the fields, then the relations."""
+    for where, item in _members(scene):
+        if not isinstance(item, ScenePolicy) and item.located_in:
+            yield f"{where}.located_in", item.id, item.located_in
+    for i, rel in enumerate(scene.relations):
+        if rel.relation == "located_in":
+            yield f"relations.{i}", rel.subject, rel.object
+
+
+def _problems(scene: Scene) -> Iterator[str]:
+    """Everything the field types cannot check, as ``where: what`` lines, in document order."""
+    yield from _id_problems(scene)
+    yield from _value_problems(scene)
+    yield from _reference_problems(scene)
+    yield from _cycle_problems(scene)
+
+
+def _id_problems(scene: Scene) -> Iterator[str]:
+    seen: dict[str, str] = {}
+    for where, item in _members(scene):
+        if item.id == ROBOT_ID:
+            yield f"{where}.id: the id {ROBOT_ID!r} is reserved for the robot itself"
+        elif item.id in seen:
+            yield (
+                f"{where}.id: duplicate id {item.id!r} (also {seen[item.id]}.id); every object, "
+                "device, user and policy needs its own id"
+            )
+        else:
+            seen[item.id] = where
+
+
+def _value_problems(scene: Scene) -> Iterator[str]:
+    tables: list[tuple[str, dict[str, Any]]] = [("execution", scene.execution)]
+    for where, item in _members(scene):
+        if isinstance(item, SceneDevice):
+            tables.append((f"{where}.state", item.state))
+        else:
+            tables.append((f"{where}.attributes", item.attributes))
+        if isinstance(item, SceneObject):
+            tables.append((f"{where}.latent", item.latent))
+    for where, table in tables:
+        for attribute, value in table.items():
+            if not attribute.strip():
+                yield f"{where}: attribute names must not be blank"
+            at = f"{where}.{_seg(attribute)}"
+            if isinstance(value, Latent):
+                value, at = value.value, f"{at}.value"
+            yield from _non_finite(value, at)
+    for i, record in enumerate(scene.records):
+        yield from _non_finite(record.value, f"records.{i}.value")
+
+
+def _non_finite(value: Any, where: str) -> Iterator[str]:
+    if isinstance(value, float) and not math.isfinite(value):
+        yield f"{where}: {value!r} is not a finite number (NaN and Infinity are not allowed)"
+    elif isinstance(value, dict):
+        for key, item in value.items():
+            yield from _non_finite(item, f"{where}.{_seg(key)}")
+    elif isinstance(value, list | tuple):
+        for i, item in enumerate(value):
+            yield from _non_finite(item, f"{where}.{i}")
+
+
+def _reference_problems(scene: Scene) -> Iterator[str]:
+    # records may introduce entities of their own (a forecast, a consent register)
+    defined = {item.id for _, item in _members(scene)}
+    defined |= {ROBOT_ID} | {record.entity for record in scene.records}
+    refs = [
+        (where, place) for where, _, place in _placements(scene) if where.endswith(".located_in")
+    ]
+    for i, rel in enumerate(scene.relations):
+        refs += [(f"relations.{i}.subject", rel.subject), (f"relations.{i}.object", rel.object)]
+    refs += [(f"context.attended.{i}", a) for i, a in enumerate(scene.context.attended)]
+    for i, event in enumerate(scene.context.events):
+        refs += [(f"context.events.{i}.excludes.{j}", x) for j, x in enumerate(event.excludes)]
+    for where, ref in refs:
+        if ref not in defined:
+            yield (
+                f"{where}: {ref!r} is not an entity of this scene (define it in objects, devices, "
+                "users or policies)"
+            )
+
+
+def _cycle_problems(scene: Scene) -> Iterator[str]:
+    """A ``located_in`` cycle (``a`` in ``b`` in ``a``), from the fields or from ``relations``."""
+    edges: dict[str, list[tuple[str, str]]] = {}
+    for where, entity, place in _placements(scene):
+        edges.setdefault(entity, []).append((place, where))
+    done: set[str] = set()
+    for root in edges:
+        if root in done:
+            continue
+        # iterative depth-first walk; path[k] reaches path[k + 1] through the field wheres[k]
+        path: list[str] = [root]
+        wheres: list[str] = []
+        pending = [iter(edges[root])]
+        while pending:
+            step = next(pending[-1], None)
+            if step is None:
+                done.add(path.pop())
+                pending.pop()
+                if wheres:
+                    wheres.pop()
+                continue
+            target, where = step
+            if target in path:
+                at = path.index(target)
+                shown = " -> ".join(repr(n) for n in [*path[at:], target])
+                yield f"{[*wheres, where][at]}: located_in forms a cycle: {shown}"
+                return
+            if target not in done:
+                path.append(target)
+                wheres.append(where)
+                pending.append(iter(edges.get(target, [])))
 
 
 @dataclass
@@ -211,10 +422,22 @@ def scene_from_dict(data: dict[str, Any], knowledge: Knowledge | None = None) ->
     try:
         scene = Scene.model_validate(data)
     except ValidationError as exc:
-        first = exc.errors()[0]
-        where = ".".join(str(p) for p in first["loc"])
-        raise SceneError(f"invalid scene: {where}: {first['msg']}") from None
-    return _build(scene, knowledge or load_knowledge())
+        raise SceneError(f"invalid scene: {_first_error(exc)}") from None
+    try:
+        return _build(scene, knowledge or load_knowledge())
+    except ValidationError as exc:  # a model the scene schema let through: still one line
+        raise SceneError(f"invalid scene: cannot build {exc.title}: {_first_error(exc)}") from None
+
+
+def _first_error(exc: ValidationError) -> str:
+    """``where: what`` for the first error, on one line (``what`` alone when it names where)."""
+    first = exc.errors()[0]
+    msg = str(first["msg"])
+    for prefix in ("Value error, ", "Assertion failed, "):
+        msg = msg.removeprefix(prefix)
+    where = ".".join(_seg(part) for part in first["loc"])
+    text = f"{where}: {msg}" if where else msg
+    return " ".join(text.split())
 
 
 def _build(scene: Scene, k: Knowledge) -> LoadedScene:
@@ -401,6 +624,8 @@ def load_scene(path: str | Path, knowledge: Knowledge | None = None) -> LoadedSc
         bundled = _bundled_dir() / f"{p.name}{'' if p.suffix else '.json'}"
         if p.parent == Path(".") and bundled.is_file():
             p = bundled
+        elif p.is_dir():
+            raise SceneError(f"{path} is a directory, not a scene file")
         else:
             raise SceneError(f"scene file not found: {path}")
     try:
@@ -431,6 +656,8 @@ def _parse_text(text: str, p: Path) -> Any:
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise SceneError(f"invalid JSON in {p}: {exc.msg} at line {exc.lineno}") from None
+    except RecursionError:
+        raise SceneError(f"invalid JSON in {p}: nested too deeply") from None
 
 
 def _bundled_dir() -> Path:

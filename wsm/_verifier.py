@@ -477,7 +477,7 @@ class Verifier:
             types=tuple(types),
             violated=tuple(ranked),
             failed_assumptions=tuple(v.constraint.text for v in ranked),
-            unverifiable=tuple(c.text for c in unverified),
+            unverifiable=tuple(dict.fromkeys(c.text for c in unverified)),
             severity=severity,
             repair=repair,
             explanation=explanation,

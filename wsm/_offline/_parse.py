@@ -57,8 +57,17 @@ _SPATIAL = (
     "which is on",
     "on the left of",
     "on the right of",
+    "inside",
+    "in",
+    "on",
+    "at",
+    "from",
 )
-_CLAUSE_SPLIT = re.compile(r"\s*(?:,\s*)?\b(?:and then|and after that|then|and|after that)\b\s+")
+_CLAUSE_SPLIT = re.compile(
+    r"(\s*,\s*(?:and then|and after that|then|and|but|after that)\s+|\s*,\s*"
+    r"|\s+(?:and then|and after that|then|and|but|after that)\s+)"
+)
+_CONTRAST = re.compile(r"(?:,\s*|\s+)(?:but not|not|rather than|instead of)\s+(.+)$")
 _SENTENCE_SPLIT = re.compile(r"(?<=[.!?;])\s+|\n+")
 _SPEAKER_LABEL = re.compile(r"(?:^|(?<=[.!?])\s+)([A-Za-z][\w\-]*(?: [A-Za-z][\w\-]*)?):\s+")
 _SPEAKER_TURN = re.compile(
@@ -79,6 +88,8 @@ class NounPhrase:
     pronoun: str | None = None
     other: bool = False
     near: NounPhrase | None = None
+    conjuncts: list[NounPhrase] = field(default_factory=list)
+    """For "the TV and the lamp": each coordinated noun phrase (the phrase names them all)."""
 
 
 @dataclass
@@ -91,6 +102,8 @@ class Clause:
     roles: dict[str, NounPhrase]
     negated: bool = False
     purpose: str | None = None
+    excluded: list[NounPhrase] = field(default_factory=list)
+    """What the instruction contrasts away ("turn off the lamp, not the TV")."""
 
 
 @dataclass
@@ -167,21 +180,30 @@ def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
     return sentence, found
 
 
+_STATEMENT = re.compile(
+    r"^(?:i|i'm|im|i am|it's|its|it is|there|we|we're|he|she|they|they're|this is|that's)\b"
+    r"|^(?:the|my|our|your|his|her|their)\s+\w+(?:\s+\w+)?\s+(?:is|are|was|were|has|have)\b"
+)
+
+
 def _is_statement(part: str) -> bool:
-    """First-person or descriptive sentences that carry context, not a command."""
-    return bool(re.match(r"^(?:i|i'm|im|it's|its|it is|there|we|we're|this|that's|the)\b", part))
+    """A sentence that gives context ("I'm cold", "the baby is asleep"), not a command."""
+    return bool(_STATEMENT.match(part))
 
 
 def _clauses(sentence: str, library: ActionLibrary) -> list[str]:
-    pieces = _CLAUSE_SPLIT.split(sentence)
+    """Split at "and", "then", "but" and commas, where a new command starts; elsewhere keep the
+    separator ("the cup and the bowl", "put it down, not on the table")."""
+    parts = _CLAUSE_SPLIT.split(sentence)
     out: list[str] = []
-    for piece in pieces:
-        piece = piece.strip(" ,")
+    for k in range(0, len(parts), 2):
+        piece = parts[k].strip(" ,")
         if not piece:
             continue
+        separator = parts[k - 1] if k else ""
         stripped = _strip_polite(piece, library)[0]
-        if out and not _starts_with_verb(stripped, library):
-            out[-1] = f"{out[-1]} and {piece}"  # "the cup and the bowl": not a new command
+        if out and not _starts_with_verb(stripped, library) and not _is_statement(stripped):
+            out[-1] = f"{out[-1]}{separator}{piece}"
         else:
             out.append(piece)
     return out
@@ -251,6 +273,11 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
             negated = True
             text = text[len(negation) + 1 :]
             break
+    excluded: list[NounPhrase] = []
+    contrast = _CONTRAST.search(text)
+    if contrast is not None and contrast.start() > 0:
+        excluded = [noun_phrase(contrast.group(1), knowledge)]
+        text = text[: contrast.start()].strip(" ,")
     instrument: str | None = None
     used = re.match(r"^(?:use|using)\s+(.+?)\s+to\s+(.+)$", text)
     if used:
@@ -278,12 +305,14 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
             roles=roles,
             negated=negated,
             purpose=purpose,
+            excluded=excluded,
         )
         if best is None or score > best[0]:
             best = (score, clause)
     return None if best is None else best[1]
 
 
+_PARTICLES = frozenset(["out", "up", "off", "on", "down", "away", "back", "over"])
 _VERB_FILLERS = frozenset(["a", "an", "some", "few", "several", "more", "any", "couple", "of"])
 
 
@@ -341,6 +370,10 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
         # "turn the light off", "keep it on": particle(s) at the end of the clause
         if len(rest) > len(tail) and rest[-len(tail) :] == tail:
             return rest[: -len(tail)], True
+        # "hang the towels out in the garden": a particle right after the object
+        if n == 2 and tail[0] in _PARTICLES and tail[0] in rest[1:]:
+            k = rest.index(tail[0], 1)
+            return rest[:k] + rest[k + 1 :], True
     return None
 
 
@@ -357,8 +390,8 @@ def _score(
             continue
         if any(knowledge.is_a(np.category, c) for c in role_spec.categories):
             score += 2.0
-        elif role_spec.object:
-            score -= 1.5
+        else:
+            score -= 1.5 if role_spec.object else 1.0
     return score + 0.5 * len(roles)
 
 
@@ -430,8 +463,15 @@ def _indirect_object(chunk: list[str], spec: ActionSpec) -> tuple[str, str] | No
 
 
 def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
-    """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier."""
+    """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier,
+    and coordination ("the TV and the lamp", "the book, the pen and the mug")."""
     text = text.strip(" ,.")
+    pieces = [p for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", text) if p]
+    if len(pieces) > 1 and knowledge.canonical(text) is None:
+        parts = [noun_phrase(p, knowledge) for p in pieces]
+        return NounPhrase(
+            text=text, head=parts[-1].head, category=None, plural=True, conjuncts=parts
+        )
     near: NounPhrase | None = None
     for marker in _SPATIAL:
         m = re.search(rf"\b{re.escape(marker)}\b\s+(.+)$", text)

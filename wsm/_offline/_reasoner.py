@@ -74,6 +74,9 @@ class _Frame:
         if ref.status == "speaker":
             return "you"
         if len(ref.ids) > 1:
+            labels = [e.label if (e := world.entity(i)) else i for i in ref.ids]
+            if len(set(labels)) == len(labels):  # "the TV and the floor lamp"
+                return " and the ".join(labels)
             return ref.noun
         if ref.bound is not None:
             entity = world.entity(ref.bound)
@@ -165,7 +168,10 @@ class OfflineReasoner(Reasoner):
             return text, excluded
         rest = m.group(1).strip(" .!")
         earlier = [u for u in context.utterances if u.speaker == context.speaker]
-        if not earlier or parse(rest, self.library, self.knowledge).clauses:
+        if parse(rest, self.library, self.knowledge).clauses:
+            # "No, bring me the other one": a new command, and a rejection of what was offered
+            return rest, excluded + tuple(context.attended)
+        if not earlier:
             return rest or text, excluded
         previous = earlier[-1].text
         replacement = noun_phrase(rest, self.knowledge)
@@ -189,6 +195,9 @@ class OfflineReasoner(Reasoner):
     ) -> _Frame:
         spec = self.library.actions[clause.action]
         frame = _Frame(index, clause, spec, speaker)
+        for np in clause.excluded:  # "…, not the TV": never the TV, whatever else matches
+            rejected = resolve(np, w, self.knowledge, speaker=speaker, antecedents=antecedents)
+            excluded = excluded + tuple(rejected.ids)
         for role, role_spec in spec.roles.items():
             np = clause.roles.get(role)
             if np is None:
@@ -253,6 +262,9 @@ class OfflineReasoner(Reasoner):
             return Referent("it", antecedents[:1], status="found") if antecedents else None
         if default == "$venue":
             theme = frame.refs.get("theme")
+            place = w.entity(theme.bound) if theme is not None and theme.bound else None
+            if place is not None and place.kind == "room":
+                return Referent(place.id, [place.id], status="found")  # filming the room itself
             for entity_id in theme.ids if theme else []:
                 for r in w.relations(subject=entity_id, relation="located_in"):
                     return Referent(r.object, [r.object], status="found")
@@ -539,10 +551,11 @@ class OfflineReasoner(Reasoner):
             parsed = parse(text, self.library, self.knowledge)
             effects: list[Effect] = []
             for index, clause in enumerate(parsed.clauses):
-                if clause.negated:
-                    continue
                 frame = self._bind(index, clause, w, speaker, list(antecedents), ())
-                effects.extend(self._effects(frame))
+                effects.extend(
+                    e.model_copy(update={"negated": True}) if clause.negated else e
+                    for e in self._effects(frame)
+                )
             if effects:
                 out.append(OtherRequest(speaker=speaker, text=text, effects=tuple(effects)))
         return out
@@ -682,8 +695,9 @@ class OfflineReasoner(Reasoner):
             near = spec.scope.get("near")
             if isinstance(near, str) and near.startswith("$"):
                 flt = flt.model_copy(update={"near": bindings.get(near[1:])})
+            attributes = spec.scope.get("attributes") or [spec.scope["attribute"]]
             for match in matching_entities(flt, w, self.knowledge):
-                reads.append((match.id, spec.scope["attribute"]))
+                reads.extend((match.id, str(attribute)) for attribute in attributes)
         if spec.args and not args:
             return None
         if spec.channel in (Channel.STAKEHOLDER, Channel.POLICY) and not spec.reads:
@@ -770,7 +784,7 @@ def _deciding_channels(pre: PreconditionSpec) -> tuple[Channel, ...]:
     def reads(spec: EvidenceSpec) -> set[str]:
         found = {attribute for _, attribute in spec.reads}
         if spec.scope is not None:
-            found.add(str(spec.scope.get("attribute")))
+            found |= {str(a) for a in spec.scope.get("attributes") or [spec.scope.get("attribute")]}
         return found
 
     deciding = [e.channel for e in pre.evidence if reads(e) & used]

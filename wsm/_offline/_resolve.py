@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from .._constraints import matching_entities
-from .._knowledge import Knowledge, KnowledgeView
+from .._knowledge import Knowledge, KnowledgeView, singulars
 from .._model import Entity
 from .._predicates import EntityFilter
 from .._world import WorldState
@@ -51,12 +51,34 @@ def resolve(
         return Referent(np.text, [speaker], status="speaker")
     if np.pronoun in ("you", "yourself"):
         return Referent(np.text, ["robot"], status="robot")
+    if np.conjuncts:
+        parts = [
+            resolve(
+                part,
+                world,
+                knowledge,
+                speaker=speaker,
+                antecedents=antecedents,
+                excluded=excluded,
+                plural_ok=True,
+            )
+            for part in np.conjuncts
+        ]
+        for part in parts:
+            if part.status in ("missing", "ambiguous", "unresolved"):
+                return part  # clarify the part that fails, by its own words
+        ids = list(dict.fromkeys(i for part in parts for i in part.ids))
+        return Referent(np.text, ids, status="found", plural=True)
     if np.pronoun is not None and not np.other:
         return _pronoun(np, world, antecedents)
     view = KnowledgeView(world, knowledge)
+    if np.other and np.pronoun == "one":
+        return _other_one(np, world, knowledge, antecedents, excluded)
     near = None
     if np.near is not None:
         anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
+        if np.category and knowledge.is_a(np.category, "substance") and anchor.ids:
+            return anchor  # "the coffee in the blue mug" is the blue mug
         near = anchor.bound
     exclude = tuple(excluded)
     if np.other:
@@ -67,23 +89,26 @@ def resolve(
         for word in np.adjectives
         if (adj := knowledge.adjectives[word]).op == "eq"
     }
-    names = tuple(dict.fromkeys([np.head, np.text]))
+    names = tuple(dict.fromkeys([np.head, np.text, *singulars(np.head), *singulars(np.text)]))
     flt = EntityFilter(
         categories=categories, names=names, exclude=exclude, near=near, most_specific=True
     )
     candidates = [
         e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
     ]
+    if np.plural and len(candidates) > 1:
+        # "the people", "the guests": the others, not the person speaking
+        candidates = [e for e in candidates if e.id != speaker] or candidates
     if not candidates and np.category and knowledge.is_a(np.category, "substance"):
         # "the water" usually means the container it is in
-        holders = EntityFilter(names=(np.head, np.text), exclude=exclude)
-        candidates = matching_entities(holders, view, knowledge)
-        if not candidates:
-            candidates = [
-                e
-                for e in world.entities()
-                if str(world.value(e.id, "contains", "")).lower() in (np.head, np.category)
-            ]
+        flt = EntityFilter(
+            names=names,
+            contents=(np.head, np.category),
+            exclude=exclude,
+            near=near,
+            most_specific=True,
+        )
+        candidates = matching_entities(flt, view, knowledge)
     if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in candidates):
         np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
     narrowed = _narrow(candidates, attributes, view)
@@ -117,6 +142,26 @@ def _narrow(
         if ok:
             keep.append(e)
     return keep
+
+
+def _other_one(
+    np: NounPhrase,
+    world: WorldState,
+    knowledge: Knowledge,
+    antecedents: list[str],
+    excluded: tuple[str, ...],
+) -> Referent:
+    """ "The other one": another thing of the same category as the one just rejected."""
+    rejected = [world.entity(i) for i in (*excluded, *antecedents[:1])]
+    base = next((e for e in rejected if e is not None), None)
+    if base is None:
+        return Referent(np.text, [], status="unresolved")
+    flt = EntityFilter(
+        categories=(base.category,), exclude=(*excluded, *antecedents[:1]), most_specific=True
+    )
+    ids = [e.id for e in matching_entities(flt, KnowledgeView(world, knowledge), knowledge)]
+    status = "found" if len(ids) == 1 else "ambiguous" if ids else "missing"
+    return Referent(f"other {base.label}", ids, base.category, status, flt)
 
 
 def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Referent:
