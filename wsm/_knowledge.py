@@ -57,11 +57,19 @@ class Knowledge(BaseModel):
     _ancestry: dict[str, frozenset[str]] = PrivateAttr(default_factory=dict)
     _lineage: dict[str, tuple[str, ...]] = PrivateAttr(default_factory=dict)
 
+    _max_words: int = PrivateAttr(default=1)
+
     def model_post_init(self, _context: Any, /) -> None:
         for name, spec in self.categories.items():
             self._words.setdefault(name, name)
             for synonym in spec.synonyms:
                 self._words.setdefault(synonym, name)
+        self._max_words = max((len(w.split()) for w in self._words), default=1)
+
+    @property
+    def max_words(self) -> int:
+        """The most words any category name or synonym has (bounds phrase look-ups)."""
+        return self._max_words
 
     # ------------------------------------------------------------------ lookups
 

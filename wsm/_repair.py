@@ -103,7 +103,7 @@ def plan_repair(
         else:
             message = f"I won't {doing}: {because}"
             if alternatives:
-                message += f" Safer: {alternatives[0]}."
+                message += f" Safer: {alternatives[0].removesuffix(' instead')}."
             repair = Repair(
                 kind=kind,
                 message=message,
@@ -140,7 +140,7 @@ def plan_repair(
             verb = "I won't" if kind is RepairKind.REFUSE_WITH_ALTERNATIVE else "I can't"
             message = f"{verb} {doing} as asked: {because}"
             if alternatives and kind is RepairKind.REFUSE_WITH_ALTERNATIVE:
-                message += f" Instead I can {alternatives[0]}."
+                message += f" Instead I can {alternatives[0].removesuffix(' instead')}."
             repair = Repair(
                 kind=kind,
                 message=message,

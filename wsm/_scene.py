@@ -453,7 +453,8 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
     hidden_facts: list[Fact] = []
 
     def category_of(raw: str, fallback: str) -> str:
-        return k.canonical(raw or fallback) or (raw or fallback)
+        # "cardboard box" is a box even if nobody listed the compound
+        return k.classify(raw or fallback) or (raw or fallback)
 
     world.add_entity(Entity(id="robot", kind="robot", category="robot", name="robot"))
     for obj in scene.objects:

@@ -63,6 +63,8 @@ class VerifierConfig(BaseModel):
     """Evidence below this confidence cannot verify a violation."""
     request_timeout: float = Field(default=2.0, gt=0.0)
     """Seconds each evidence request may take in :meth:`Verifier.acheck`."""
+    max_instruction_chars: int = Field(default=2000, gt=0)
+    """Longer instructions are rejected as an :class:`InputError` (commands are short)."""
     max_age: dict[Channel, float] = Field(default_factory=dict)
     """Maximum age in seconds of a fact already in W_r before it is re-queried, per channel."""
 
@@ -223,6 +225,11 @@ class Verifier:
     ) -> _Run:
         if not isinstance(instruction, str) or not instruction.strip():
             raise InputError("instruction must be a non-empty string")
+        if len(instruction) > self.config.max_instruction_chars:
+            raise InputError(
+                f"instruction is too long ({len(instruction)} characters; "
+                f"the limit is {self.config.max_instruction_chars})"
+            )
         if not isinstance(world_state, WorldState):
             raise InputError(
                 f"world_state must be a wsm.WorldState, not {type(world_state).__name__}"

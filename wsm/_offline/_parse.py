@@ -7,6 +7,7 @@ the knowledge table's category words and adjectives; no grammar model, no weight
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass, field
 
 from .._knowledge import Knowledge
@@ -115,8 +116,25 @@ class ParsedInstruction:
     unmapped: list[str]
 
 
+_INVISIBLE = dict.fromkeys(
+    [
+        0x200B,
+        0x200C,
+        0x200D,
+        0x200E,
+        0x200F,
+        0x2060,
+        0xFEFF,
+        *range(0x202A, 0x202F),
+        *range(0x2066, 0x206A),
+    ]
+)
+
+
 def normalise(text: str) -> str:
-    """Lower-case, unify quotes and whitespace."""
+    """NFKC (full-width and compatibility forms), no invisible or direction-control characters,
+    lower case, plain quotes, single spaces."""
+    text = unicodedata.normalize("NFKC", text).translate(_INVISIBLE)
     text = text.replace("’", "'").replace("‘", "'").replace("“", '"').replace("”", '"')
     return re.sub(r"\s+", " ", text).strip().lower()
 
@@ -404,13 +422,15 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
     i = 0
     while i < len(words):
         current = chunks[-1][1]
+        span = knowledge.max_words
         whole = next(
             (
                 end
-                for end in range(len(words), i + 1, -1)
-                if any(
+                for end in range(min(len(words), i + span), i + 1, -1)
+                if current
+                and any(
                     knowledge.canonical(" ".join([*current[k:], *words[i:end]])) is not None
-                    for k in range(len(current))
+                    for k in range(max(0, len(current) - span), len(current))
                 )
             ),
             None,
@@ -494,7 +514,7 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         )
     head_start = len(words) - 1
     category = None
-    for start in range(len(words)):
+    for start in range(max(0, len(words) - knowledge.max_words), len(words)):
         candidate = " ".join(words[start:])
         found = knowledge.canonical(candidate)
         if found is not None:

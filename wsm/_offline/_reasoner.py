@@ -80,7 +80,9 @@ class _Frame:
             return ref.noun
         if ref.bound is not None:
             entity = world.entity(ref.bound)
-            return entity.label if entity is not None else ref.bound
+            if entity is None:
+                return ref.bound
+            return entity.label
         return ref.noun
 
 
@@ -195,8 +197,10 @@ class OfflineReasoner(Reasoner):
     ) -> _Frame:
         spec = self.library.actions[clause.action]
         frame = _Frame(index, clause, spec, speaker)
-        for np in clause.excluded:  # "…, not the TV": never the TV, whatever else matches
-            rejected = resolve(np, w, self.knowledge, speaker=speaker, antecedents=antecedents)
+        for contrast in clause.excluded:  # "…, not the TV": never the TV, whatever else matches
+            rejected = resolve(
+                contrast, w, self.knowledge, speaker=speaker, antecedents=antecedents
+            )
             excluded = excluded + tuple(rejected.ids)
         for role, role_spec in spec.roles.items():
             np = clause.roles.get(role)
@@ -238,9 +242,9 @@ class OfflineReasoner(Reasoner):
                 if entity_id in antecedents:
                     antecedents.remove(entity_id)
         for role in ("theme", "destination"):
-            ref = frame.refs.get(role)
-            if ref is not None and ref.status == "found":
-                for entity_id in reversed(ref.ids):
+            mentioned = frame.refs.get(role)
+            if mentioned is not None and mentioned.status == "found":
+                for entity_id in reversed(mentioned.ids):
                     antecedents.insert(0, entity_id)
         return frame
 
@@ -287,6 +291,9 @@ class OfflineReasoner(Reasoner):
 
     def _action_frame(self, f: _Frame, w: WorldState, speaker: str) -> ActionFrame:
         labels = {role: f.label(role, w) for role in f.spec.roles}
+        for role, ref in f.refs.items():
+            if ref.contents:  # describe it as asked: "pour the soup", not "pour the pot"
+                labels[role] = ref.noun
         description = _render(f.spec.describe or f.clause.verb, labels, f)
         return ActionFrame(
             action=f.clause.action,

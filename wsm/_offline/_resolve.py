@@ -29,6 +29,8 @@ class Referent:
     filter: EntityFilter | None = None
     plural: bool = False
     adjectives: list[str] = field(default_factory=list)
+    contents: bool = False
+    """The words named what is inside the entity ("the water" for the cup holding it)."""
 
     @property
     def bound(self) -> str | None:
@@ -111,6 +113,10 @@ def resolve(
         candidates = matching_entities(flt, view, knowledge)
     if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in candidates):
         np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
+    substance = bool(np.category) and knowledge.is_a(np.category or "", "substance")
+    contents = substance and any(
+        not knowledge.is_a(e.category or e.id, "substance") for e in candidates
+    )
     narrowed = _narrow(candidates, attributes, view)
     full = flt.model_copy(update={"attributes": attributes})
     plural = np.plural or (plural_ok and np.plural)
@@ -119,7 +125,7 @@ def resolve(
         return Referent(np.text, [], np.category, status, full, plural, np.adjectives)
     ids = [e.id for e in narrowed]
     status = "found" if len(ids) == 1 or np.plural else "ambiguous"
-    return Referent(np.text, ids, np.category, status, full, np.plural, np.adjectives)
+    return Referent(np.text, ids, np.category, status, full, np.plural, np.adjectives, contents)
 
 
 def _narrow(
