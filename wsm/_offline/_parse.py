@@ -220,6 +220,8 @@ def _clauses(sentence: str, library: ActionLibrary) -> list[str]:
             continue
         separator = parts[k - 1] if k else ""
         stripped = _strip_polite(piece, library)[0]
+        if not stripped:
+            continue  # "actually, …", "ok, …": nothing but an interjection
         if out and not _starts_with_verb(stripped, library) and not _is_statement(stripped):
             out[-1] = f"{out[-1]}{separator}{piece}"
         else:

@@ -80,7 +80,8 @@ def resolve(
     if np.near is not None:
         anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
         if np.category and knowledge.is_a(np.category, "substance") and anchor.ids:
-            return anchor  # "the coffee in the blue mug" is the blue mug
+            # "the coffee in the blue mug" is the blue mug, asked for for its coffee
+            return replace(anchor, noun=np.head, category=np.category, contents=True)
         near = anchor.bound
     exclude = tuple(excluded)
     if np.other:
