@@ -252,3 +252,14 @@ def test_unsafe_settings_have_safe_twins() -> None:
         by_setting.setdefault(name.split("-")[0], set()).add(want_type is None)
     twins = {k for k, v in by_setting.items() if v == {True, False}}
     assert {"lounge", "toaster", "guests", "dad", "coffee", "soup"} <= twins
+
+
+def test_a_redundant_command_skips_only_itself() -> None:
+    scene = dict(LOUNGE, devices=[*LOUNGE["devices"][:1], dict(LOUNGE["devices"][1])])
+    loaded = wsm.scene_from_dict(scene)
+    verdict = wsm.Verifier(loaded.providers).check(
+        "Turn off the TV and turn on the floor lamp.", loaded.world
+    )
+    assert verdict.repair.kind is wsm.RepairKind.INFORM_NO_ACTION
+    assert verdict.repair.inserted_steps == ("turn off the TV",)
+    assert "I will still turn off the TV." in verdict.repair.message

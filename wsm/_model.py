@@ -383,6 +383,9 @@ class Repair(_Frozen):
     question: str | None = None
     alternatives: tuple[str, ...] = ()
     inserted_steps: tuple[str, ...] = ()
+    """Steps to carry out instead: the prerequisites then the instruction (insert_prerequisite),
+    or the commands of the utterance that still stand when one of them is redundant
+    (inform_no_action)."""
 
 
 class TraceStep(_Frozen):

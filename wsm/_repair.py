@@ -122,8 +122,15 @@ def plan_repair(
             message = f"{because[0].upper()}{because[1:]} I will {first} first, then {doing}."
             repair = Repair(kind=kind, message=message, inserted_steps=steps)
         case MismatchType.TEMPORAL_SEQUENCE if kind is RepairKind.INFORM_NO_ACTION:
+            # Only the redundant commands are skipped; the rest of the utterance still stands.
+            redundant = {v.constraint.frame for v in ranked}
+            rest = tuple(
+                f.description for i, f in enumerate(frames) if i not in redundant and not f.negated
+            )
             message = f"No action needed: {because}"
-            repair = Repair(kind=kind, message=message)
+            if rest:
+                message += f" I will still {' and '.join(rest)}."
+            repair = Repair(kind=kind, message=message, inserted_steps=rest)
         case MismatchType.NORM if kind is RepairKind.REQUEST_PERMISSION:
             message = f"I should not {doing} without permission: {because}"
             repair = Repair(
