@@ -64,6 +64,7 @@ _SPATIAL = (
     "at",
     "from",
 )
+_SPATIAL_RE = re.compile(r"(?<=\S)\s+(" + "|".join(re.escape(m) for m in _SPATIAL) + r")\s+(.+)$")
 _CLAUSE_SPLIT = re.compile(
     r"(\s*,\s*(?:and then|and after that|then|and|but|after that)\s+|\s*,\s*"
     r"|\s+(?:and then|and after that|then|and|but|after that)\s+)"
@@ -422,35 +423,40 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
     )
     chunks: list[tuple[str | None, list[str]]] = [(None, [])]
     i = 0
+    span = knowledge.max_words
     while i < len(words):
         current = chunks[-1][1]
-        span = knowledge.max_words
+        prep_role = next(
+            (
+                (prep, role)
+                for prep, role in preps
+                if words[i : i + len(prep)] == prep
+                and (i > 0 or current or role != _object_role(spec))
+            ),
+            None,
+        )
+        if prep_role is None:
+            current.append(words[i])
+            i += 1
+            continue
+        # "something to drink" is one noun phrase, not "something" + "to drink"
         whole = next(
             (
                 end
                 for end in range(min(len(words), i + span), i + 1, -1)
-                if current
-                and any(
+                if any(
                     knowledge.canonical(" ".join([*current[k:], *words[i:end]])) is not None
                     for k in range(max(0, len(current) - span), len(current))
                 )
             ),
             None,
         )
-        if whole is not None:  # "something to drink" is one noun phrase, not "something" + "to"
+        if whole is not None:
             current.extend(words[i:whole])
             i = whole
             continue
-        for prep, role in preps:
-            if words[i : i + len(prep)] == prep and (
-                i > 0 or chunks[-1][1] or role != _object_role(spec)
-            ):
-                chunks.append((role, []))
-                i += len(prep)
-                break
-        else:
-            chunks[-1][1].append(words[i])
-            i += 1
+        chunks.append((prep_role[1], []))
+        i += len(prep_role[0])
     roles: dict[str, NounPhrase] = {}
     object_role = _object_role(spec)
     for marked, chunk in chunks:
@@ -495,12 +501,10 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
             text=text, head=parts[-1].head, category=None, plural=True, conjuncts=parts
         )
     near: NounPhrase | None = None
-    for marker in _SPATIAL:
-        m = re.search(rf"\b{re.escape(marker)}\b\s+(.+)$", text)
-        if m and m.start() > 0:
-            near = noun_phrase(m.group(1), knowledge)
-            text = text[: m.start()].strip()
-            break
+    m = _SPATIAL_RE.search(text)
+    if m is not None:
+        near = noun_phrase(m.group(2), knowledge)
+        text = text[: m.start()].strip()
     words = [w for w in re.split(r"\s+", text) if w]
     other = "other" in words or "another" in words
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
