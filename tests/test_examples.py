@@ -142,3 +142,11 @@ def test_docs_console_output_is_what_the_command_prints(
             at = starts[0] + len(part)
     else:
         assert printed == shown
+
+
+def test_package_docstring_example() -> None:
+    import doctest
+
+    import wsm
+
+    assert doctest.testmod(wsm).failed == 0
