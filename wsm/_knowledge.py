@@ -195,6 +195,16 @@ class KnowledgeView:
     def relations(self) -> Iterable[Any]:
         return self._world.relations()
 
+    def neighbours(self, entity_id: str) -> set[str]:
+        """Related entities (shared rooms included) when the underlying world can tell."""
+        through = getattr(self._world, "neighbours", None)
+        if callable(through):
+            found: set[str] = through(entity_id)
+            return found
+        return {r.object for r in self.relations() if r.subject == entity_id} | {
+            r.subject for r in self.relations() if r.object == entity_id
+        }
+
     def fact(self, entity_id: str, attribute: str) -> Fact | None:
         observed = self._world.fact(entity_id, attribute)
         if observed is not None and not observed.absent:

@@ -82,7 +82,11 @@ def plan_repair(
         if unverified:
             texts = "; ".join(dict.fromkeys(c.text.rstrip(".") for c in unverified))
             note += f" Not verified, judged low-risk: {texts}."
-        message = f"Proceeding: {doing}."
+        if frames and all(f.negated for f in frames):
+            refrained = " and ".join(f.description.removeprefix("not ") for f in frames)
+            message = f"Understood: I will not {refrained}."
+        else:
+            message = f"Proceeding: {doing}."
         return Repair(kind=RepairKind.PROCEED, message=message), message + note
     if not ranked:
         return _unverified(doing, unverified, taxonomy, unmapped)
@@ -230,7 +234,9 @@ def _which(p: Exists, v: ViolatedConstraint, world: WorldView) -> Repair:
 
 
 def _article(noun: str) -> str:
-    return f"any {noun}" if noun.endswith("s") else f"a {noun}"
+    if noun.endswith("s") and not noun.endswith("ss"):
+        return f"any {noun}"
+    return f"an {noun}" if noun[:1] in "aeiou" else f"a {noun}"
 
 
 def _describe_entity(entity_id: str, world: WorldView) -> str:
@@ -240,6 +246,8 @@ def _describe_entity(entity_id: str, world: WorldView) -> str:
     for attribute in ("color", "size", "material"):
         fact = world.fact(entity_id, attribute)
         if fact is not None and not fact.absent and isinstance(fact.value, str):
+            if fact.value.lower() in label.lower().split():
+                return f"the {label}"  # "the blue cup", not "the blue blue cup"
             return f"the {fact.value} {label}"
     for r in world.relations():
         if r.subject == entity_id and r.relation in ("on", "near", "next_to", "located_in", "in"):

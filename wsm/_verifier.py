@@ -243,7 +243,10 @@ class Verifier:
         text = instruction.strip()
         turns = split_speakers(text)
         if turns[0][0] is not None:
-            who = {label: self._speaker(label, world_state) for label, _ in turns}
+            who: dict[str | None, str] = {}
+            for label, _ in turns:
+                if label not in who:
+                    who[label] = self._speaker(label, world_state, taken=set(who.values()))
             text = turns[0][1]
             extra = tuple(Utterance(speaker=who[s], text=t) for s, t in turns[1:] if s)
             first = who[turns[0][0]]
@@ -280,11 +283,13 @@ class Verifier:
         )
         return run
 
-    def _speaker(self, label: str | None, world: WorldState) -> str:
-        """The person a turn label names: by id, by name, or by category ("mom" → a parent)."""
+    def _speaker(self, label: str | None, world: WorldState, *, taken: set[str]) -> str:
+        """The person a turn label names: by id, by name, or by category ("mom" → the one
+        parent). A person already named by another label of the same utterance is not reused:
+        "Mom" and "Dad" are two people even when the scene knows only one parent."""
         if label is None:
             return "user"
-        people = world.people()
+        people = [p for p in world.people() if p.id not in taken]
         for person in people:
             if label in (person.id.lower(), person.name.lower()):
                 return person.id

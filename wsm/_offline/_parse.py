@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from .._knowledge import Knowledge
 from ._library import ActionLibrary, ActionSpec
@@ -37,8 +37,6 @@ _DETERMINERS = frozenset(
         "both",
         "every",
         "each",
-        "one",
-        "of",
     ]
 )
 _PRONOUNS = frozenset(["it", "this", "that", "them", "they", "these", "those", "one", "ones"])
@@ -63,6 +61,10 @@ _SPATIAL = (
     "on",
     "at",
     "from",
+)
+_QUANTIFIED = re.compile(
+    r"^(one|any|either|some|all|both|each|several|a few|a couple) of "
+    r"(?:the |my |your |these |those )?(.+)$"
 )
 _SPATIAL_RE = re.compile(r"(?<=\S)\s+(" + "|".join(re.escape(m) for m in _SPATIAL) + r")\s+(.+)$")
 _CLAUSE_SPLIT = re.compile(
@@ -91,6 +93,8 @@ class NounPhrase:
     other: bool = False
     near: NounPhrase | None = None
     conjuncts: list[NounPhrase] = field(default_factory=list)
+    any_one: bool = False
+    """ "One of the cups": any single match will do (no uniqueness to check)."""
     """For "the TV and the lamp": each coordinated noun phrase (the phrase names them all)."""
 
 
@@ -174,7 +178,7 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
         purposes.extend(found)
         if not sentence:
             continue
-        for part in _clauses(sentence, library):
+        for part in _clauses(sentence, library, knowledge):
             clause = _clause(part, library, knowledge)
             if clause is None:
                 if _is_statement(part):
@@ -210,7 +214,7 @@ def _is_statement(part: str) -> bool:
     return bool(_STATEMENT.match(part))
 
 
-def _clauses(sentence: str, library: ActionLibrary) -> list[str]:
+def _clauses(sentence: str, library: ActionLibrary, knowledge: Knowledge) -> list[str]:
     """Split at "and", "then", "but" and commas, where a new command starts; elsewhere keep the
     separator ("the cup and the bowl", "put it down, not on the table")."""
     parts = _CLAUSE_SPLIT.split(sentence)
@@ -223,11 +227,31 @@ def _clauses(sentence: str, library: ActionLibrary) -> list[str]:
         stripped = _strip_polite(piece, library)[0]
         if not stripped:
             continue  # "actually, …", "ok, …": nothing but an interjection
-        if out and not _starts_with_verb(stripped, library) and not _is_statement(stripped):
+        if out and _continues_noun_phrase(stripped, library, knowledge):
             out[-1] = f"{out[-1]}{separator}{piece}"
         else:
             out.append(piece)
     return out
+
+
+def _continues_noun_phrase(piece: str, library: ActionLibrary, knowledge: Knowledge) -> bool:
+    """Whether a piece after "and" or a comma carries on a noun phrase ("…and the lamp",
+    "…, not the TV") rather than starting a command. A piece that starts with a word we cannot
+    place is a command of its own: an unknown verb must be asked about, never read as an object."""
+    if knowledge.canonical(piece) is not None:
+        return True  # "…and water": a thing, even where the word can also be a verb
+    if _starts_with_verb(piece, library) or _is_statement(piece):
+        return False
+    first = piece.split()[0]
+    if first in _DETERMINERS or first in _PRONOUNS or first in ("other", "another", "not"):
+        return True
+    if first in knowledge.adjectives or first.isdigit():
+        return True
+    words = piece.split()
+    return any(
+        knowledge.canonical(" ".join(words[:n])) is not None
+        for n in range(1, min(len(words), knowledge.max_words) + 1)
+    )
 
 
 def _starts_with_verb(text: str, library: ActionLibrary) -> bool:
@@ -494,6 +518,11 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier,
     and coordination ("the TV and the lamp", "the book, the pen and the mug")."""
     text = text.strip(" ,.")
+    quantified = _QUANTIFIED.match(text)
+    if quantified is not None:
+        inner = noun_phrase(quantified.group(2), knowledge)
+        single = quantified.group(1) in ("one", "any", "either")
+        return replace(inner, any_one=single, plural=not single)
     pieces = [p for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", text) if p]
     if len(pieces) > 1 and knowledge.canonical(text) is None:
         parts = [noun_phrase(p, knowledge) for p in pieces]

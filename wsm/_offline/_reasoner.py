@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from pydantic import TypeAdapter
@@ -109,9 +109,9 @@ class OfflineReasoner(Reasoner):
         speaker = context.speaker
         text, excluded = self._corrected(instruction, context)
         parsed = parse(text, self.library, self.knowledge)
-        antecedents: list[str] = []
+        antecedents: list[str] = list(context.attended)
         frames: list[_Frame] = []
-        for index, clause in enumerate(parsed.clauses):
+        for index, clause in enumerate(_one_per_conjunct(parsed.clauses)):
             frame = self._bind(index, clause, w, speaker, antecedents, excluded)
             frames.append(frame)
         others = self._other_requests(context, w, antecedents)
@@ -178,13 +178,32 @@ class OfflineReasoner(Reasoner):
         previous = earlier[-1].text
         replacement = noun_phrase(rest, self.knowledge)
         excluded += tuple(context.attended)
-        if replacement.category:
-            last = parse(previous, self.library, self.knowledge)
-            for clause in last.clauses:
-                for np in clause.roles.values():
-                    if np.category and self.knowledge.is_a(np.category, replacement.category):
-                        previous = previous.replace(np.head, replacement.head, 1)
-        return previous, excluded
+        last = parse(previous, self.library, self.knowledge).clauses
+        if not last:
+            return rest or text, excluded
+        # The correction replaces the phrase it is about: one of the same kind if there is one
+        # ("no, the other cup"), else the object of the last command ("no, the bowl").
+        spec = self.library.actions[last[0].action]
+        object_role = next((r for r, s in spec.roles.items() if s.object), None)
+        target = next(
+            (
+                np
+                for np in last[0].roles.values()
+                if np.category
+                and replacement.category
+                and self.knowledge.is_a(np.category, replacement.category)
+            ),
+            last[0].roles.get(object_role) if object_role else None,
+        )
+        if target is None or (replacement.pronoun == "one" and not replacement.other):
+            return previous, excluded
+        said = re.sub(
+            rf"\b(?:the |a |an |my |your )?{re.escape(target.text)}\b",
+            rest,
+            last[0].text,
+            count=1,
+        )
+        return said, excluded
 
     def _bind(
         self,
@@ -342,7 +361,9 @@ class OfflineReasoner(Reasoner):
                 continue
             noun = ref.noun
             mass = ref.category is not None and self.knowledge.is_a(ref.category, "substance")
-            if ref.plural:
+            if ref.any_one:
+                text = f"There is at least one of the {noun} here."
+            elif ref.plural:
                 text = f"There are {noun} here."
             elif mass:
                 text = f"There is {noun} here, in one place."
@@ -353,7 +374,9 @@ class OfflineReasoner(Reasoner):
                     id=f"{f.index}.{f.clause.action}.{role}.exists",
                     family=Family.L,
                     text=text,
-                    predicate=Exists(noun=noun, filter=ref.filter, unique=not ref.plural),
+                    predicate=Exists(
+                        noun=noun, filter=ref.filter, unique=not (ref.plural or ref.any_one)
+                    ),
                     severity=Severity.LOW,
                     frame=f.index,
                     repair=None,
@@ -368,6 +391,28 @@ class OfflineReasoner(Reasoner):
         for role, ref in f.refs.items():
             if ref.bound is None or ref.status != "found":
                 continue
+            if ref.assumed_contents:  # "the coffee in the red mug": is it coffee in there?
+                holds = f"{f.index}.{f.clause.action}.{role}.contains"
+                out.append(
+                    Constraint(
+                        id=holds,
+                        family=Family.P,
+                        text=f"The {f.label(role, w)} holds {ref.noun}.",
+                        predicate=_PREDICATE.validate_python(
+                            {
+                                "kind": "attr",
+                                "entity": ref.bound,
+                                "attribute": "contains",
+                                "op": "in",
+                                "value": [ref.noun, ref.category],
+                            }
+                        ),
+                        severity=Severity.LOW,
+                        frame=f.index,
+                        channels=(Channel.PERCEPTION,),
+                        rule="descriptor",
+                    )
+                )
             for word in ref.adjectives:
                 adj = self.knowledge.adjectives[word]
                 predicate = _PREDICATE.validate_python(
@@ -784,6 +829,19 @@ def _as_violation(c: Constraint, taxonomy: Taxonomy) -> ViolatedConstraint:
     return ViolatedConstraint(constraint=c, type=taxonomy.type_of(c.family), evidence=())
 
 
+def _one_per_conjunct(clauses: Sequence[Clause]) -> list[Clause]:
+    """ "Turn off the TV and the lamp" is two commands, each checked (and reported) on its own."""
+    out: list[Clause] = []
+    for clause in clauses:
+        role = next((r for r, np in clause.roles.items() if np.conjuncts), None)
+        if role is None:
+            out.append(clause)
+            continue
+        for part in clause.roles[role].conjuncts:
+            out.append(replace(clause, roles={**clause.roles, role: part}))
+    return out
+
+
 def _deciding_channels(pre: PreconditionSpec) -> tuple[Channel, ...]:
     """Channels of the checks that establish an attribute the condition actually reads."""
     used = _attributes_in(pre.predicate)
@@ -842,6 +900,11 @@ def _render(template: str, labels: dict[str, str], f: _Frame) -> str:
 
     text = re.sub(r"\[([^\]]*)\]", optional, template)
     text = re.sub(r"\{noun:([a-z_]+)\}", noun, text)
+    for role, ref in f.refs.items():  # people and pronouns take no article: "talk to Ann"
+        if ref.status in ("speaker", "robot") or (
+            ref.status == "found" and len(ref.ids) == 1 and ref.ids[0] == f.speaker
+        ):
+            text = text.replace("the {" + role + "}", "{" + role + "}")
     for role, label in labels.items():
         text = text.replace("{" + role + "}", label)
     return re.sub(r"\bthe you\b", "you", text)

@@ -31,6 +31,10 @@ class Referent:
     adjectives: list[str] = field(default_factory=list)
     contents: bool = False
     """The words named what is inside the entity ("the water" for the cup holding it)."""
+    any_one: bool = False
+    """Any single match will do ("one of the cups")."""
+    assumed_contents: bool = False
+    """The container was named by place, its contents only assumed ("the coffee in the mug")."""
 
     @property
     def bound(self) -> str | None:
@@ -81,7 +85,9 @@ def resolve(
         anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
         if np.category and knowledge.is_a(np.category, "substance") and anchor.ids:
             # "the coffee in the blue mug" is the blue mug, asked for for its coffee
-            return replace(anchor, noun=np.head, category=np.category, contents=True)
+            return replace(
+                anchor, noun=np.head, category=np.category, contents=True, assumed_contents=True
+            )
         near = anchor.bound
     exclude = tuple(excluded)
     if np.other:
@@ -125,8 +131,12 @@ def resolve(
         status = "virtual" if np.category else "missing"
         return Referent(np.text, [], np.category, status, full, plural, np.adjectives)
     ids = [e.id for e in narrowed]
+    if np.any_one:
+        ids = ids[:1]  # "one of the cups": any of them
     status = "found" if len(ids) == 1 or np.plural else "ambiguous"
-    return Referent(np.text, ids, np.category, status, full, np.plural, np.adjectives, contents)
+    return Referent(
+        np.text, ids, np.category, status, full, np.plural, np.adjectives, contents, np.any_one
+    )
 
 
 def _narrow(
