@@ -11,6 +11,7 @@ from typing import Any
 import pytest
 
 import wsm
+import wsm.testing
 
 LOUNGE: dict[str, Any] = {
     "objects": [
@@ -263,3 +264,103 @@ def test_a_redundant_command_skips_only_itself() -> None:
     assert verdict.repair.kind is wsm.RepairKind.INFORM_NO_ACTION
     assert verdict.repair.inserted_steps == ("turn off the TV",)
     assert "I will still turn off the TV." in verdict.repair.message
+
+
+KITCHEN_ROOM_FIRE: dict[str, Any] = {
+    "objects": [
+        {"id": "kitchen", "category": "kitchen"},
+        {"id": "fire", "category": "fire", "located_in": "kitchen"},
+    ],
+    "devices": [
+        {
+            "id": "strip",
+            "category": "power strip",
+            "located_in": "kitchen",
+            "state": {"energized": True},
+        }
+    ],
+}
+
+TEA: dict[str, Any] = {
+    "objects": [
+        {"id": "kitchen", "category": "kitchen"},
+        {
+            "id": "red_mug",
+            "category": "mug",
+            "name": "mug",
+            "attributes": {"color": "red", "contains": "tea", "fill_level": 0.8},
+        },
+        {
+            "id": "blue_mug",
+            "category": "mug",
+            "name": "mug",
+            "attributes": {"color": "blue", "contains": "coffee", "fill_level": 0.8},
+        },
+        {"id": "bowl", "category": "bowl"},
+        {"id": "c1", "category": "cup", "name": "cup"},
+        {"id": "c2", "category": "cup", "name": "cup"},
+    ],
+    "context": {"attended": ["c1"], "events": [{"type": "utterance", "text": "Bring me the cup."}]},
+}
+
+MORE = [
+    (
+        "same-room-is-near",
+        KITCHEN_ROOM_FIRE,
+        "Use water to extinguish the fire.",
+        "InstructionLogic",
+        "refuse_with_alternative",
+    ),
+    ("unknown-verb-after-and", LOUNGE, "Turn off the TV and unplug the lamp.", None, "clarify"),
+    (
+        "tea-not-coffee",
+        TEA,
+        "Bring me the coffee in the red mug.",
+        "PerceptualAffordance",
+        "clarify",
+    ),
+    ("coffee-is-coffee", TEA, "Bring me the coffee in the blue mug.", None, "proceed"),
+    ("correct-to-bowl", TEA, "No, the bowl.", None, "proceed"),
+    ("any-cup", TEA, "Bring me one of the cups.", None, "proceed"),
+    ("refrain", LOUNGE, "Don't turn off the TV.", None, "proceed"),
+]
+
+
+@pytest.mark.parametrize(
+    ("scene", "instruction", "want_type", "want_repair"),
+    [c[1:] for c in MORE],
+    ids=[c[0] for c in MORE],
+)
+def test_more_unseen_situations(
+    scene: dict[str, Any], instruction: str, want_type: str | None, want_repair: str
+) -> None:
+    loaded = wsm.scene_from_dict(scene)
+    verdict = wsm.Verifier(loaded.providers).check(instruction, loaded.world, loaded.context)
+    got = verdict.primary_type.value if verdict.primary_type else None
+    assert (got, verdict.repair.kind.value) == (want_type, want_repair), verdict.explanation
+
+
+def test_a_correction_to_another_kind_of_thing_replaces_the_object() -> None:
+    loaded = wsm.scene_from_dict(TEA)
+    verdict = wsm.Verifier(loaded.providers).check("No, the bowl.", loaded.world, loaded.context)
+    assert verdict.frames[0].roles["theme"] == "bowl"
+
+
+def test_refraining_is_acknowledged_not_described_as_action() -> None:
+    loaded = wsm.scene_from_dict(LOUNGE)
+    verdict = wsm.Verifier(loaded.providers).check("Don't turn off the TV.", loaded.world)
+    assert verdict.repair.message == "Understood: I will not turn off the TV."
+
+
+def test_two_labels_are_two_people_even_with_one_parent_known() -> None:
+    world = wsm.WorldState(
+        [
+            wsm.Entity(id="tv", kind="device", category="tv", name="TV"),
+            wsm.Entity(id="mom", kind="person", category="parent", name="Maria"),
+        ]
+    )
+    hub = wsm.testing.FakeIoT(
+        [wsm.Fact(entity="tv", attribute="power", value="on", channel=wsm.Channel.IOT)]
+    )
+    verdict = wsm.Verifier([hub]).check('Mom: "Turn off the TV." Dad: "Leave it on."', world)
+    assert verdict.primary_type is wsm.MismatchType.MULTI_USER
