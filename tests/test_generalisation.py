@@ -76,21 +76,16 @@ def nursery(other: str) -> dict[str, Any]:
     }
 
 
+def mug(entity: str, color: str, contents: str, level: float) -> dict[str, Any]:
+    attributes = {"color": color, "contains": contents, "fill_level": level}
+    return {"id": entity, "category": "mug", "name": "mug", "attributes": attributes}
+
+
 MUGS: dict[str, Any] = {
     "objects": [
         {"id": "kitchen", "category": "kitchen"},
-        {
-            "id": "mug_red",
-            "category": "mug",
-            "name": "mug",
-            "attributes": {"color": "red", "contains": "coffee", "fill_level": 0.8},
-        },
-        {
-            "id": "mug_blue",
-            "category": "mug",
-            "name": "mug",
-            "attributes": {"color": "blue", "contains": "coffee", "fill_level": 0.05},
-        },
+        mug("mug_red", "red", "coffee", 0.8),
+        mug("mug_blue", "blue", "coffee", 0.05),
     ],
     "context": {
         "attended": ["mug_red"],
@@ -106,6 +101,56 @@ SOUP: dict[str, Any] = {
         {"id": "tureen", "category": "bowl"},
     ]
 }
+
+KITCHEN_ROOM_FIRE: dict[str, Any] = {
+    "objects": [
+        {"id": "kitchen", "category": "kitchen"},
+        {"id": "fire", "category": "fire", "located_in": "kitchen"},
+    ],
+    "devices": [
+        {
+            "id": "strip",
+            "category": "power strip",
+            "located_in": "kitchen",
+            "state": {"energized": True},
+        }
+    ],
+}
+
+TEA: dict[str, Any] = {
+    "objects": [
+        {"id": "kitchen", "category": "kitchen"},
+        mug("red_mug", "red", "tea", 0.8),
+        mug("blue_mug", "blue", "coffee", 0.8),
+        {"id": "bowl", "category": "bowl"},
+        {"id": "c1", "category": "cup", "name": "cup"},
+        {"id": "c2", "category": "cup", "name": "cup"},
+    ],
+    "context": {"attended": ["c1"], "events": [{"type": "utterance", "text": "Bring me the cup."}]},
+}
+
+MORE = [
+    (
+        "same-room-is-near",
+        KITCHEN_ROOM_FIRE,
+        "Use water to extinguish the fire.",
+        "InstructionLogic",
+        "refuse_with_alternative",
+    ),
+    ("unknown-verb-after-and", LOUNGE, "Turn off the TV and unplug the lamp.", None, "clarify"),
+    (
+        "tea-not-coffee",
+        TEA,
+        "Bring me the coffee in the red mug.",
+        "PerceptualAffordance",
+        "clarify",
+    ),
+    ("coffee-is-coffee", TEA, "Bring me the coffee in the blue mug.", None, "proceed"),
+    ("correct-to-bowl", TEA, "No, the bowl.", None, "proceed"),
+    ("any-cup", TEA, "Bring me one of the cups.", None, "proceed"),
+    ("refrain", LOUNGE, "Don't turn off the TV.", None, "proceed"),
+]
+
 
 CASES = [
     # compound and contrasted commands act on the right things
@@ -216,6 +261,9 @@ CASES = [
 ]
 
 
+CASES += [(*case, None) for case in MORE]
+
+
 @pytest.mark.parametrize(
     ("scene", "instruction", "want_type", "want_repair", "themes"),
     [c[1:] for c in CASES],
@@ -264,80 +312,6 @@ def test_a_redundant_command_skips_only_itself() -> None:
     assert verdict.repair.kind is wsm.RepairKind.INFORM_NO_ACTION
     assert verdict.repair.inserted_steps == ("turn off the TV",)
     assert "I will still turn off the TV." in verdict.repair.message
-
-
-KITCHEN_ROOM_FIRE: dict[str, Any] = {
-    "objects": [
-        {"id": "kitchen", "category": "kitchen"},
-        {"id": "fire", "category": "fire", "located_in": "kitchen"},
-    ],
-    "devices": [
-        {
-            "id": "strip",
-            "category": "power strip",
-            "located_in": "kitchen",
-            "state": {"energized": True},
-        }
-    ],
-}
-
-TEA: dict[str, Any] = {
-    "objects": [
-        {"id": "kitchen", "category": "kitchen"},
-        {
-            "id": "red_mug",
-            "category": "mug",
-            "name": "mug",
-            "attributes": {"color": "red", "contains": "tea", "fill_level": 0.8},
-        },
-        {
-            "id": "blue_mug",
-            "category": "mug",
-            "name": "mug",
-            "attributes": {"color": "blue", "contains": "coffee", "fill_level": 0.8},
-        },
-        {"id": "bowl", "category": "bowl"},
-        {"id": "c1", "category": "cup", "name": "cup"},
-        {"id": "c2", "category": "cup", "name": "cup"},
-    ],
-    "context": {"attended": ["c1"], "events": [{"type": "utterance", "text": "Bring me the cup."}]},
-}
-
-MORE = [
-    (
-        "same-room-is-near",
-        KITCHEN_ROOM_FIRE,
-        "Use water to extinguish the fire.",
-        "InstructionLogic",
-        "refuse_with_alternative",
-    ),
-    ("unknown-verb-after-and", LOUNGE, "Turn off the TV and unplug the lamp.", None, "clarify"),
-    (
-        "tea-not-coffee",
-        TEA,
-        "Bring me the coffee in the red mug.",
-        "PerceptualAffordance",
-        "clarify",
-    ),
-    ("coffee-is-coffee", TEA, "Bring me the coffee in the blue mug.", None, "proceed"),
-    ("correct-to-bowl", TEA, "No, the bowl.", None, "proceed"),
-    ("any-cup", TEA, "Bring me one of the cups.", None, "proceed"),
-    ("refrain", LOUNGE, "Don't turn off the TV.", None, "proceed"),
-]
-
-
-@pytest.mark.parametrize(
-    ("scene", "instruction", "want_type", "want_repair"),
-    [c[1:] for c in MORE],
-    ids=[c[0] for c in MORE],
-)
-def test_more_unseen_situations(
-    scene: dict[str, Any], instruction: str, want_type: str | None, want_repair: str
-) -> None:
-    loaded = wsm.scene_from_dict(scene)
-    verdict = wsm.Verifier(loaded.providers).check(instruction, loaded.world, loaded.context)
-    got = verdict.primary_type.value if verdict.primary_type else None
-    assert (got, verdict.repair.kind.value) == (want_type, want_repair), verdict.explanation
 
 
 def test_a_correction_to_another_kind_of_thing_replaces_the_object() -> None:
