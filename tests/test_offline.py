@@ -234,3 +234,49 @@ def test_unseen_phrasings_on_the_paper_scenes(scene: str, instruction: str, repa
     loaded = wsm.load_scene(scene)
     verdict = wsm.Verifier(loaded.providers).check(instruction, loaded.world, loaded.context)
     assert verdict.repair.kind.value == repair, verdict.explanation
+
+
+def test_applicability_is_judged_per_filler_of_a_plural_role() -> None:
+    def soil(limit: float, watering: str) -> dict[str, object]:
+        return {
+            "id": f"dry_{watering}",
+            "family": "T",
+            "text": "The {theme} needs water.",
+            "predicate": {
+                "kind": "attr",
+                "entity": "$theme",
+                "attribute": "soil_moisture",
+                "op": "lt",
+                "value": limit,
+            },
+            "applies_if": [{"role": "theme", "attributes": {"watering": watering}}],
+            "repair": "inform_no_action",
+        }
+
+    library = LIB.extend(
+        {
+            "water_plant": {
+                "verbs": ["water"],
+                "roles": {"theme": {"object": True, "categories": ["plant"], "plural_ok": True}},
+                "requires": ["theme"],
+                "preconditions": [soil(0.4, "regular"), soil(0.1, "rare")],
+            }
+        }
+    )
+    knowledge = KNOW.extend(
+        {
+            "plant": {"defaults": {"watering": "regular"}},
+            "cactus": {"is_a": ["plant"], "defaults": {"watering": "rare"}},
+        }
+    )
+    world = wsm.WorldState(
+        [
+            wsm.Entity(id="fern", category="plant", name="fern"),
+            wsm.Entity(id="spiky", category="cactus", name="cactus"),
+        ]
+    )
+    h = wsm.OfflineReasoner(library=library, knowledge=knowledge).hypothesize(
+        "Water the plants.", wsm.InteractionContext(), wsm.WorldSummary(world)
+    )
+    rules = sorted(c.id.split(".", 2)[2] for c in h.constraints if c.family is wsm.Family.T)
+    assert rules == ["dry_rare.spiky", "dry_regular.fern"]

@@ -475,8 +475,6 @@ class OfflineReasoner(Reasoner):
         return ok != app.negate
 
     def _instantiate(self, pre: PreconditionSpec, f: _Frame, w: WorldState) -> list[Constraint]:
-        if not all(self._applies(app, f, w) for app in pre.applies_if):
-            return []
         roles = _roles_in(pre.predicate)
         plural = {r for r, ref in f.refs.items() if len(ref.ids) > 1}
         if not roles <= set(f.bindings) | plural | {"robot"}:
@@ -487,6 +485,13 @@ class OfflineReasoner(Reasoner):
         fillers = f.refs[plural_role].ids if plural_role else [None]
         out = []
         for filler in fillers:
+            # applicability is a property of each filler ("the fern and the cactus")
+            one = f
+            if plural_role and filler:
+                alone = replace(f.refs[plural_role], ids=[filler])
+                one = replace(f, refs={**f.refs, plural_role: alone})
+            if not all(self._applies(app, one, w) for app in pre.applies_if):
+                continue
             bindings = dict(f.bindings, robot="robot")
             if plural_role and filler:
                 bindings[plural_role] = filler
