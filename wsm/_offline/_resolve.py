@@ -99,8 +99,9 @@ def resolve(
         if (adj := knowledge.adjectives[word]).op == "eq"
     }
     names = tuple(dict.fromkeys([np.head, np.text, *singulars(np.head), *singulars(np.text)]))
+    # "the container" is the one called so, not the cup; "the plants" are all of them
     flt = EntityFilter(
-        categories=categories, names=names, exclude=exclude, near=near, most_specific=True
+        categories=categories, names=names, exclude=exclude, near=near, most_specific=not np.plural
     )
     candidates = [
         e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
