@@ -172,7 +172,14 @@ class Verifier:
         :class:`InputError` for an empty instruction or a world state of the wrong type.
         """
         run = self._start(instruction, world_state, context)
-        hypothesis = self._hypothesize(run)
+        since = time.perf_counter()
+        try:
+            proposed: Hypothesis | Exception = self.reasoner.hypothesize(
+                run.instruction, run.context, WorldSummary(run.world)
+            )
+        except Exception as exc:  # a failing reasoner is a finding: fail closed
+            proposed = exc
+        hypothesis = self._hypothesized(run, proposed, since)
         if isinstance(hypothesis, Verdict):
             return hypothesis
         requests = self._to_ask(hypothesis, run)
@@ -180,8 +187,14 @@ class Verifier:
         evidence, steps = acquire(requests, self.providers)
         run.trace.extend(steps)
         self._absorb(run, requests, evidence, since)
-        revision = self._revise(run, hypothesis, evidence)
-        return self._decide(run, hypothesis, revision, evidence)
+        since = time.perf_counter()
+        try:
+            revised: Revision | Exception = self.reasoner.revise(
+                hypothesis, evidence, WorldSummary(run.world)
+            )
+        except Exception as exc:
+            revised = exc
+        return self._decide(run, hypothesis, self._revised(run, revised, since))
 
     async def acheck(
         self,
@@ -193,12 +206,14 @@ class Verifier:
         run = self._start(instruction, world_state, context)
         since = time.perf_counter()
         try:
-            hypothesis = await self.reasoner.ahypothesize(
+            proposed: Hypothesis | Exception = await self.reasoner.ahypothesize(
                 run.instruction, run.context, WorldSummary(run.world)
             )
         except Exception as exc:
-            return self._failed(run, "hypothesize", exc, since)
-        run.step("hypothesize", _describe_hypothesis(hypothesis), since)
+            proposed = exc
+        hypothesis = self._hypothesized(run, proposed, since)
+        if isinstance(hypothesis, Verdict):
+            return hypothesis
         requests = self._to_ask(hypothesis, run)
         since = time.perf_counter()
         evidence, steps = await aacquire(
@@ -207,16 +222,13 @@ class Verifier:
         run.trace.extend(steps)
         self._absorb(run, requests, evidence, since)
         since = time.perf_counter()
-        revision: Revision | None = None
         try:
-            revised = await self.reasoner.arevise(hypothesis, evidence, WorldSummary(run.world))
-            run.step("revise", _describe_revision(revised), since)
-            revision = revised
-        except Exception as exc:
-            run.step(
-                "revise", f"failed ({type(exc).__name__}: {exc}); the core decides alone", since
+            revised: Revision | Exception = await self.reasoner.arevise(
+                hypothesis, evidence, WorldSummary(run.world)
             )
-        return self._decide(run, hypothesis, revision, evidence)
+        except Exception as exc:
+            revised = exc
+        return self._decide(run, hypothesis, self._revised(run, revised, since))
 
     # ------------------------------------------------------------------ steps
 
@@ -319,16 +331,14 @@ class Verifier:
                     )
                 )
 
-    def _hypothesize(self, run: _Run) -> Hypothesis | Verdict:
-        since = time.perf_counter()
-        try:
-            hypothesis = self.reasoner.hypothesize(
-                run.instruction, run.context, WorldSummary(run.world)
-            )
-        except Exception as exc:
-            return self._failed(run, "hypothesize", exc, since)
-        run.step("hypothesize", _describe_hypothesis(hypothesis), since)
-        return hypothesis
+    def _hypothesized(
+        self, run: _Run, proposed: Hypothesis | Exception, since: float
+    ) -> Hypothesis | Verdict:
+        """Record Stage I; a reasoner that failed yields a fail-closed verdict instead."""
+        if isinstance(proposed, Exception):
+            return self._failed(run, "hypothesize", proposed, since)
+        run.step("hypothesize", _describe_hypothesis(proposed), since)
+        return proposed
 
     def _fresh(self, fact: Fact | None) -> bool:
         if fact is None or fact.absent:
@@ -391,27 +401,16 @@ class Verifier:
                     )
         run.step("update", f"{n} facts from {len(evidence)} requests written to W_r", since)
 
-    def _revise(
-        self, run: _Run, hypothesis: Hypothesis, evidence: Sequence[Evidence]
-    ) -> Revision | None:
-        since = time.perf_counter()
-        try:
-            revision = self.reasoner.revise(hypothesis, evidence, WorldSummary(run.world))
-        except Exception as exc:
-            run.step(
-                "revise", f"failed ({type(exc).__name__}: {exc}); the core decides alone", since
-            )
+    def _revised(self, run: _Run, revised: Revision | Exception, since: float) -> Revision | None:
+        """Record Stage II; without a revision the core's own evaluation decides alone."""
+        if isinstance(revised, Exception):
+            detail = f"failed ({type(revised).__name__}: {revised}); the core decides alone"
+            run.step("revise", detail, since)
             return None
-        run.step("revise", _describe_revision(revision), since)
-        return revision
+        run.step("revise", _describe_revision(revised), since)
+        return revised
 
-    def _decide(
-        self,
-        run: _Run,
-        hypothesis: Hypothesis,
-        revision: Revision | None,
-        evidence: Sequence[Evidence],
-    ) -> Verdict:
+    def _decide(self, run: _Run, hypothesis: Hypothesis, revision: Revision | None) -> Verdict:
         since = time.perf_counter()
         view = KnowledgeView(run.world, self.knowledge)
         scored = score_constraints(
