@@ -7,6 +7,7 @@ import subprocess
 import sys
 import threading
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import pytest
 
@@ -14,18 +15,19 @@ import wsm
 from wsm.testing import FailingProvider, FakeIoT, ScriptedReasoner, StaticPerception
 
 
-def light_world(power: str | None = "off") -> tuple[wsm.WorldState, list[wsm.EvidenceProvider]]:
+def light_world(
+    power: str | None = "off", **fact: Any
+) -> tuple[wsm.WorldState, list[wsm.EvidenceProvider]]:
+    """A lamp, and a hub that reports its power (with any extra fact fields, e.g. confidence)."""
     world = wsm.WorldState([wsm.Entity(id="lamp", kind="device", category="light", name="lamp")])
-    facts = (
-        []
-        if power is None
-        else [
-            wsm.Fact(
-                entity="lamp", attribute="power", value=power, channel=wsm.Channel.IOT, source="hub"
-            )
-        ]
-    )
+    facts = [] if power is None else [lamp_power(power, **fact)]
     return world, [FakeIoT(facts)]
+
+
+def lamp_power(value: str, **fact: Any) -> wsm.Fact:
+    return wsm.Fact(
+        entity="lamp", attribute="power", value=value, channel=wsm.Channel.IOT, source="hub", **fact
+    )
 
 
 def test_requests_are_routed_by_channel() -> None:
@@ -171,18 +173,7 @@ def test_violations_the_reasoner_missed_are_added_from_evidence() -> None:
 
 
 def test_low_confidence_evidence_cannot_verify_a_violation() -> None:
-    world = wsm.WorldState([wsm.Entity(id="lamp", kind="device", category="light", name="lamp")])
-    weak = FakeIoT(
-        [
-            wsm.Fact(
-                entity="lamp",
-                attribute="power",
-                value="off",
-                channel=wsm.Channel.IOT,
-                confidence=0.2,
-            )
-        ]
-    )
+    world, (weak,) = light_world("off", confidence=0.2)
     verdict = wsm.Verifier([weak]).check("Turn off the lamp.", world)
     assert not verdict.wsm
     assert "The lamp is currently on." in verdict.unverifiable
@@ -344,21 +335,10 @@ def test_setup_and_close_reach_every_provider() -> None:
 
 
 def test_stale_facts_are_requeried() -> None:
-    old = wsm.Fact(
-        entity="lamp", attribute="power", value="on", channel=wsm.Channel.IOT, timestamp=0.0
+    world = wsm.WorldState(
+        [wsm.Entity(id="lamp", kind="device", category="light")], [lamp_power("on", timestamp=0.0)]
     )
-    world = wsm.WorldState([wsm.Entity(id="lamp", kind="device", category="light")], [old])
-    fresh = FakeIoT(
-        [
-            wsm.Fact(
-                entity="lamp",
-                attribute="power",
-                value="off",
-                channel=wsm.Channel.IOT,
-                timestamp=100.0,
-            )
-        ]
-    )
+    fresh = FakeIoT([lamp_power("off", timestamp=100.0)])
     trusting = wsm.Verifier([fresh], clock=lambda: 100.0)
     strict = wsm.Verifier(
         [fresh], config=wsm.VerifierConfig(max_age={wsm.Channel.IOT: 30.0}), clock=lambda: 100.0
@@ -520,18 +500,7 @@ def test_a_failing_cue_provider_is_recorded_not_raised() -> None:
 
 
 def test_answers_older_than_max_age_are_not_used() -> None:
-    world = wsm.WorldState([wsm.Entity(id="lamp", kind="device", category="light", name="lamp")])
-    old = FakeIoT(
-        [
-            wsm.Fact(
-                entity="lamp",
-                attribute="power",
-                value="off",
-                channel=wsm.Channel.IOT,
-                timestamp=10.0,
-            )
-        ]
-    )
+    world, (old,) = light_world("off", timestamp=10.0)
     cfg = wsm.VerifierConfig(max_age={wsm.Channel.IOT: 30.0})
     verdict = wsm.Verifier([old], config=cfg, clock=lambda: 100.0).check(
         "Turn off the lamp.", world
