@@ -32,6 +32,7 @@ from ._errors import SceneError
 from ._evidence import EvidenceProvider
 from ._knowledge import Knowledge, load_knowledge
 from ._model import Correction, Cue, Entity, Fact, InteractionContext, Relation, Utterance
+from ._validation import first_error, location_step
 from ._world import WorldState
 from .testing import FakeIoT, StaticExecution, StaticPerception, StaticPolicy, StaticStakeholders
 
@@ -229,14 +230,6 @@ class Scene(_Strict):
         return self
 
 
-def _seg(part: object) -> str:
-    """One step of a location (``objects.0.attributes.size_cm``), quoted when it is not plain."""
-    text = str(part)
-    if isinstance(part, int) or (text and text.isprintable() and "." not in text):
-        return text
-    return repr(text)
-
-
 def _members(
     scene: Scene,
 ) -> Iterator[tuple[str, SceneObject | SceneDevice | SceneUser | ScenePolicy]]:
@@ -297,7 +290,7 @@ def _value_problems(scene: Scene) -> Iterator[str]:
         for attribute, value in table.items():
             if not attribute.strip():
                 yield f"{where}: attribute names must not be blank"
-            at = f"{where}.{_seg(attribute)}"
+            at = f"{where}.{location_step(attribute)}"
             if isinstance(value, Latent):
                 value, at = value.value, f"{at}.value"
             yield from _non_finite(value, at)
@@ -310,7 +303,7 @@ def _non_finite(value: Any, where: str) -> Iterator[str]:
         yield f"{where}: {value!r} is not a finite number (NaN and Infinity are not allowed)"
     elif isinstance(value, dict):
         for key, item in value.items():
-            yield from _non_finite(item, f"{where}.{_seg(key)}")
+            yield from _non_finite(item, f"{where}.{location_step(key)}")
     elif isinstance(value, list | tuple):
         for i, item in enumerate(value):
             yield from _non_finite(item, f"{where}.{i}")
@@ -422,22 +415,11 @@ def scene_from_dict(data: dict[str, Any], knowledge: Knowledge | None = None) ->
     try:
         scene = Scene.model_validate(data)
     except ValidationError as exc:
-        raise SceneError(f"invalid scene: {_first_error(exc)}") from None
+        raise SceneError(f"invalid scene: {first_error(exc)}") from None
     try:
         return _build(scene, knowledge or load_knowledge())
     except ValidationError as exc:  # a model the scene schema let through: still one line
-        raise SceneError(f"invalid scene: cannot build {exc.title}: {_first_error(exc)}") from None
-
-
-def _first_error(exc: ValidationError) -> str:
-    """``where: what`` for the first error, on one line (``what`` alone when it names where)."""
-    first = exc.errors()[0]
-    msg = str(first["msg"])
-    for prefix in ("Value error, ", "Assertion failed, "):
-        msg = msg.removeprefix(prefix)
-    where = ".".join(_seg(part) for part in first["loc"])
-    text = f"{where}: {msg}" if where else msg
-    return " ".join(text.split())
+        raise SceneError(f"invalid scene: cannot build {exc.title}: {first_error(exc)}") from None
 
 
 def _build(scene: Scene, k: Knowledge) -> LoadedScene:

@@ -16,11 +16,12 @@ import threading
 from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING, Any, Protocol
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from ._enums import Channel
 from ._errors import InputError
 from ._model import Entity, Evidence, Fact, Relation
+from ._validation import first_error
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -345,8 +346,8 @@ class WorldState:
                 if isinstance(snapshot, WorldSnapshot)
                 else WorldSnapshot.model_validate(snapshot)
             )
-        except ValueError as exc:
-            raise InputError(f"invalid world snapshot: {_first_error(exc)}") from None
+        except ValidationError as exc:
+            raise InputError(f"invalid world snapshot: {first_error(exc)}") from None
         return cls(snap.entities, snap.facts, snap.relations)
 
     def __iter__(self) -> Iterator[Entity]:
@@ -364,12 +365,3 @@ def _latest(facts: list[Fact], at: float | None) -> Fact | None:
         if best is None or fact.timestamp >= best.timestamp:
             best = fact
     return best
-
-
-def _first_error(exc: Exception) -> str:
-    errors = getattr(exc, "errors", None)
-    if callable(errors):
-        first = errors()[0]
-        where = ".".join(str(p) for p in first.get("loc", ()))
-        return f"{where}: {first.get('msg', exc)}" if where else str(first.get("msg", exc))
-    return str(exc)
