@@ -560,3 +560,33 @@ def test_a_severity_policy_decides_the_high_severity_pathway() -> None:
     assert default.severity is worst_severity(default.violated, scene.world) is wsm.Severity.MEDIUM
     assert strict.severity is wsm.Severity.HIGH
     assert strict.repair.kind is wsm.RepairKind.REFUSE_WITH_ALTERNATIVE
+
+
+class WrongTypes(wsm.Reasoner):
+    def __init__(self, hypothesis: object, revision: object) -> None:
+        self._h, self._r = hypothesis, revision
+
+    def hypothesize(self, instruction, context, world):  # type: ignore[no-untyped-def]
+        return self._h
+
+    def revise(self, hypothesis, evidence, world):  # type: ignore[no-untyped-def]
+        return self._r
+
+
+def test_a_reasoner_returning_the_wrong_type_fails_closed() -> None:
+    world, providers = light_world("on")
+    verdict = wsm.Verifier(providers, reasoner=WrongTypes({"x": 1}, None)).check(
+        "Turn off the lamp.", world
+    )
+    assert verdict.repair.kind is wsm.RepairKind.CLARIFY
+    assert any("hypothesize returned dict" in s.detail for s in verdict.trace)
+    offline = wsm.OfflineReasoner()
+    hypothesis = offline.hypothesize(
+        "Turn off the lamp.", wsm.InteractionContext(), wsm.WorldSummary(world)
+    )
+    off_world, off = light_world("off")
+    verdict = wsm.Verifier(off, reasoner=WrongTypes(hypothesis, "garbage")).check(
+        "Turn off the lamp.", off_world
+    )
+    assert verdict.repair.kind is wsm.RepairKind.INFORM_NO_ACTION  # the core decided alone
+    assert any("revise returned str" in s.detail for s in verdict.trace)

@@ -20,7 +20,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from ._adjudication import adjudicate, backed_violations, score_constraints
 from ._discrepancy import DeltaWeights, Scored, admissible, delta, threshold
 from ._enums import Channel, DeltaComponent, RepairKind, Severity, TriState
-from ._errors import ConfigurationError, InputError
+from ._errors import ConfigurationError, InputError, ReasonerError
 from ._evidence import CueProvider, EvidenceProvider, aacquire, acquire
 from ._knowledge import Knowledge, KnowledgeView, load_knowledge
 from ._model import (
@@ -174,7 +174,7 @@ class Verifier:
         run = self._start(instruction, world_state, context)
         since = time.perf_counter()
         try:
-            proposed: Hypothesis | Exception = self.reasoner.hypothesize(
+            proposed: object = self.reasoner.hypothesize(
                 run.instruction, run.context, WorldSummary(run.world)
             )
         except Exception as exc:  # a failing reasoner is a finding: fail closed
@@ -189,9 +189,7 @@ class Verifier:
         self._absorb(run, requests, evidence, since)
         since = time.perf_counter()
         try:
-            revised: Revision | Exception = self.reasoner.revise(
-                hypothesis, evidence, WorldSummary(run.world)
-            )
+            revised: object = self.reasoner.revise(hypothesis, evidence, WorldSummary(run.world))
         except Exception as exc:
             revised = exc
         return self._decide(run, hypothesis, self._revised(run, revised, since))
@@ -206,7 +204,7 @@ class Verifier:
         run = self._start(instruction, world_state, context)
         since = time.perf_counter()
         try:
-            proposed: Hypothesis | Exception = await self.reasoner.ahypothesize(
+            proposed: object = await self.reasoner.ahypothesize(
                 run.instruction, run.context, WorldSummary(run.world)
             )
         except Exception as exc:
@@ -223,7 +221,7 @@ class Verifier:
         self._absorb(run, requests, evidence, since)
         since = time.perf_counter()
         try:
-            revised: Revision | Exception = await self.reasoner.arevise(
+            revised: object = await self.reasoner.arevise(
                 hypothesis, evidence, WorldSummary(run.world)
             )
         except Exception as exc:
@@ -331,12 +329,15 @@ class Verifier:
                     )
                 )
 
-    def _hypothesized(
-        self, run: _Run, proposed: Hypothesis | Exception, since: float
-    ) -> Hypothesis | Verdict:
+    def _hypothesized(self, run: _Run, proposed: object, since: float) -> Hypothesis | Verdict:
         """Record Stage I; a reasoner that failed yields a fail-closed verdict instead."""
-        if isinstance(proposed, Exception):
-            return self._failed(run, "hypothesize", proposed, since)
+        if not isinstance(proposed, Hypothesis):  # the reasoner's output is not trusted
+            failure = (
+                proposed
+                if isinstance(proposed, Exception)
+                else ReasonerError(f"hypothesize returned {type(proposed).__name__}")
+            )
+            return self._failed(run, "hypothesize", failure, since)
         run.step("hypothesize", _describe_hypothesis(proposed), since)
         return proposed
 
@@ -401,10 +402,15 @@ class Verifier:
                     )
         run.step("update", f"{n} facts from {len(evidence)} requests written to W_r", since)
 
-    def _revised(self, run: _Run, revised: Revision | Exception, since: float) -> Revision | None:
+    def _revised(self, run: _Run, revised: object, since: float) -> Revision | None:
         """Record Stage II; without a revision the core's own evaluation decides alone."""
-        if isinstance(revised, Exception):
-            detail = f"failed ({type(revised).__name__}: {revised}); the core decides alone"
+        if not isinstance(revised, Revision):
+            failure = (
+                revised
+                if isinstance(revised, Exception)
+                else ReasonerError(f"revise returned {type(revised).__name__}")
+            )
+            detail = f"failed ({type(failure).__name__}: {failure}); the core decides alone"
             run.step("revise", detail, since)
             return None
         run.step("revise", _describe_revision(revised), since)
