@@ -242,6 +242,15 @@ def _holds(op: str, actual: Any, expected: Any) -> bool:
     raise AssertionError(op)
 
 
+def _same_kind(value: Any) -> st.SearchStrategy[Any]:
+    """Values comparable with ``value``: flags with flags, numbers with numbers, text with text."""
+    if isinstance(value, bool):
+        return st.booleans()
+    if isinstance(value, int):
+        return st.integers(-3, 3)
+    return st.sampled_from(STRING_VALUES)
+
+
 @st.composite
 def attr_leaves(draw: st.DrawFn, scene: Scene, target: TriState) -> AttrIs:
     """An ``AttrIs`` whose value in ``scene.world()`` is ``target`` by construction."""
@@ -256,12 +265,13 @@ def attr_leaves(draw: st.DrawFn, scene: Scene, target: TriState) -> AttrIs:
     (entity, attribute), actual = draw(st.sampled_from(scene.values))
     numeric = isinstance(actual, int) and not isinstance(actual, bool)
     op = draw(st.sampled_from(("eq", "in", "truthy", *(("lt", "gt") if numeric else ()))))
+    # Compare like with like: values of different sorts are unknown, not unequal (by design).
     if op in ("lt", "gt"):
         expected: Any = draw(st.integers(-3, 3))
     elif op == "in":
-        expected = draw(st.lists(simple_values, max_size=3))
+        expected = draw(st.lists(_same_kind(actual), max_size=3))
     elif op == "eq":
-        expected = draw(st.one_of(st.just(actual), simple_values))
+        expected = draw(st.one_of(st.just(actual), _same_kind(actual)))
     else:
         expected = None
     if _holds(op, actual, expected) is not (target is TriState.TRUE):

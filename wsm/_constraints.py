@@ -6,6 +6,7 @@ it, so a violation can always cite the evidence that falsifies it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -82,41 +83,108 @@ def _eval(p: Predicate, w: WorldView, k: Knowledge | None) -> Outcome:
     raise TypeError(f"unknown predicate {p!r}")  # pragma: no cover
 
 
-def _test(op: str, actual: Any, expected: Any) -> TriState:
-    """Apply a comparison operator; a type mismatch is unknown, not false."""
-    try:
-        match op:
-            case "eq":
-                return TriState.of(_norm(actual) == _norm(expected))
-            case "ne":
-                return TriState.of(_norm(actual) != _norm(expected))
-            case "truthy":
-                return TriState.of(bool(actual))
-            case "falsy":
-                return TriState.of(not actual)
-            case "in":
-                return TriState.of(_norm(actual) in [_norm(v) for v in expected])
-            case "not_in":
-                return TriState.of(_norm(actual) not in [_norm(v) for v in expected])
-            case "contains":
-                if actual is None:
-                    return TriState.FALSE
-                return TriState.of(_norm(expected) in [_norm(v) for v in actual])
-        if actual is None or isinstance(actual, bool) or isinstance(expected, bool):
-            return TriState.UNKNOWN
-        a, b = float(actual), float(expected)
-    except (TypeError, ValueError):
+def _kind(value: Any) -> str:
+    """What sort of value this is, for deciding whether two values can be compared at all."""
+    if value is None:
+        return "none"
+    if isinstance(value, bool):
+        return "bool"
+    if isinstance(value, int):
+        return "number"
+    if isinstance(value, float):
+        return "number" if math.isfinite(value) else "nan"  # NaN and infinities are not readings
+    if isinstance(value, str):
+        return "text"
+    if isinstance(value, list | tuple):
+        return "list"
+    return "other"
+
+
+def _equal(actual: Any, expected: Any) -> TriState:
+    """Equality that never guesses: values of different sorts are unknown, not unequal.
+
+    The one exception is "nothing" against a name (``robot.holding = None`` vs ``"toy"``): holding
+    nothing is not holding the toy. A flag is never read from a string or a number, so a device
+    that reports ``energized: "true"`` or ``1450`` is unknown, not "not energized".
+    """
+    a, e = _kind(actual), _kind(expected)
+    if "nan" in (a, e) or "other" in (a, e):
         return TriState.UNKNOWN
+    if a == e:
+        if a == "list":
+            return TriState.of([_norm(x) for x in actual] == [_norm(x) for x in expected])
+        return TriState.of(_norm(actual) == _norm(expected))
+    if {a, e} == {"none", "text"}:
+        return TriState.FALSE
+    return TriState.UNKNOWN
+
+
+def _among(actual: Any, options: Any) -> TriState:
+    """``actual`` is one of ``options`` (Kleene OR of equalities)."""
+    if _kind(options) != "list":
+        return TriState.UNKNOWN
+    results = [_equal(actual, option) for option in options]
+    if TriState.TRUE in results:
+        return TriState.TRUE
+    return TriState.UNKNOWN if TriState.UNKNOWN in results else TriState.FALSE
+
+
+def _test(op: str, actual: Any, expected: Any) -> TriState:
+    """Apply a comparison operator; values that cannot be compared are unknown, not false."""
     match op:
-        case "lt":
-            return TriState.of(a < b)
-        case "le":
-            return TriState.of(a <= b)
-        case "gt":
-            return TriState.of(a > b)
-        case "ge":
-            return TriState.of(a >= b)
+        case "eq":
+            return _equal(actual, expected)
+        case "ne":
+            return _equal(actual, expected).negate()
+        case "in":
+            return _among(actual, expected)
+        case "not_in":
+            return _among(actual, expected).negate()
+        case "contains":
+            if actual is None:
+                return TriState.FALSE  # nothing in it
+            return _among(expected, actual) if _kind(actual) == "list" else TriState.UNKNOWN
+        case "truthy" | "falsy":
+            if _kind(actual) in ("nan", "other"):
+                return TriState.UNKNOWN
+            held = TriState.of(bool(actual))
+            return held if op == "truthy" else held.negate()
+        case "lt" | "le" | "gt" | "ge":
+            a, e = _number(actual), _number(expected)
+            if a is None or e is None:
+                return TriState.UNKNOWN  # no NaN, no flags, no words read as a measurement
+            return TriState.of(_ORDER[op](a, e))
     raise ValueError(f"unknown operator {op!r}")
+
+
+_ORDER = {
+    "lt": lambda a, b: a < b,
+    "le": lambda a, b: a <= b,
+    "gt": lambda a, b: a > b,
+    "ge": lambda a, b: a >= b,
+}
+
+
+def _number(value: Any) -> int | float | None:
+    """A finite measurement: a number, or text that spells one ("21.5" from a sensor payload)."""
+    if _kind(value) == "number":
+        return value  # type: ignore[no-any-return]
+    if isinstance(value, str):
+        try:
+            parsed = float(value)
+        except ValueError:
+            return None
+        return parsed if math.isfinite(parsed) else None
+    return None
+
+
+def _absent(op: str) -> TriState:
+    """A closed-world test against "nothing on record": no sign, no consent, no grant."""
+    if op in ("eq", "in", "contains", "truthy"):
+        return TriState.FALSE
+    if op in ("ne", "not_in", "falsy"):
+        return TriState.TRUE
+    return TriState.UNKNOWN
 
 
 def _norm(value: Any) -> Any:
@@ -131,9 +199,9 @@ def _known(w: WorldView, entity: str, attribute: str) -> Fact | None:
 
 def _attr(p: AttrIs, w: WorldView) -> Outcome:
     fact = w.fact(p.entity, p.attribute)
-    if fact is not None and fact.absent and p.closed_world:
+    if fact is not None and fact.absent and not fact.stale and p.closed_world:
         # Nothing on record after a successful lookup is itself the finding (no consent, no sign).
-        return Outcome(_test(p.op, None, p.value), (fact,))
+        return Outcome(_absent(p.op), (fact,))
     if fact is None or fact.absent:
         return Outcome(TriState.UNKNOWN, missing=((p.entity, p.attribute),))
     return Outcome(_test(p.op, fact.value, p.value), (fact,))
@@ -145,13 +213,17 @@ def _compare(p: AttrCompare, w: WorldView) -> Outcome:
     missing = tuple(key for key, f in ((p.left, left), (p.right, right)) if f is None)
     if left is None or right is None:
         return Outcome(TriState.UNKNOWN, missing=missing)
-    if isinstance(right.value, bool):
-        return Outcome(TriState.UNKNOWN, (left, right))  # a flag is not a measurement
+    a, b = _number(left.value), _number(right.value)
+    if a is None or b is None:
+        return Outcome(TriState.UNKNOWN, (left, right))  # a flag or a word is not a measurement
     try:
-        rhs = float(right.value) + p.margin
-    except (TypeError, ValueError):
+        bound = b + p.margin
+    except OverflowError:  # an integer beyond any float: not a measurement either
         return Outcome(TriState.UNKNOWN, (left, right))
-    return Outcome(_test(p.op, left.value, rhs), (left, right))
+    if p.op in ("eq", "ne"):
+        same = a == bound
+        return Outcome(TriState.of(same if p.op == "eq" else not same), (left, right))
+    return Outcome(TriState.of(_ORDER[p.op](a, bound)), (left, right))
 
 
 def _relation(p: RelationHolds, w: WorldView) -> Outcome:

@@ -117,7 +117,17 @@ class CueProvider(ABC):
 def _route(
     request: EvidenceRequest, providers: Sequence[EvidenceProvider]
 ) -> list[EvidenceProvider]:
-    return [p for p in providers if p.accepts(request)]
+    """Providers that take the request; one whose ``accepts`` raises is asked anyway, so that its
+    failure is recorded against the request instead of escaping the check."""
+    routed = []
+    for provider in providers:
+        try:
+            takes = provider.accepts(request)
+        except Exception:
+            takes = True
+        if takes:
+            routed.append(provider)
+    return routed
 
 
 def _unavailable(request: EvidenceRequest) -> Evidence:
@@ -129,16 +139,18 @@ def _unavailable(request: EvidenceRequest) -> Evidence:
 
 
 def _merge(request: EvidenceRequest, answers: list[Evidence]) -> Evidence:
+    """One answer per request: every provider's facts; "answered" only if all of them answered,
+    so a provider that failed is never taken to have found nothing."""
     if not answers:
         return _unavailable(request)
     answered = [a for a in answers if a.status == "answered"]
-    if not answered:
-        return answers[0]
+    failed = [a for a in answers if a.status != "answered"]
     return Evidence(
         request=request.id,
+        status=failed[0].status if failed else "answered",
         facts=tuple(f for a in answered for f in a.facts),
         relations=tuple(r for a in answered for r in a.relations),
-        provider="+".join(a.provider for a in answered),
+        provider="+".join(a.provider for a in answers if a.provider),
         detail="; ".join(a.detail for a in answers if a.detail),
     )
 

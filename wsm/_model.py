@@ -65,14 +65,17 @@ class Fact(_Frozen):
     channel: Channel
     source: str = "unspecified"
     """The device, sensor, record or rule that produced it (e.g. ``"smart_plug/kitchen"``)."""
-    timestamp: float = 0.0
+    timestamp: float = Field(default=0.0, allow_inf_nan=False)
     """Seconds since the epoch (or any monotonic clock the host uses consistently)."""
-    confidence: float = Field(default=1.0, ge=0.0, le=1.0)
+    confidence: float = Field(default=1.0, ge=0.0, le=1.0, allow_inf_nan=False)
     default: bool = False
     """True for commonsense defaults: recorded as such, overridden by any observation."""
     absent: bool = False
     """The source was asked and reported nothing: decisive only for closed-world conditions
     (a sign, a consent record, a grant); every other condition stays unknown."""
+    stale: bool = False
+    """With ``absent``: the fact on record is too old to use, so the attribute is unknown (even
+    for closed-world conditions) until a fresh answer arrives."""
 
     def cite(self) -> str:
         """A short citation used in explanations."""

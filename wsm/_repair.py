@@ -9,8 +9,8 @@ verified asks a targeted confirmation question about what could not be verified.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
+from typing import Any
 
 from ._constraints import evaluate
 from ._enums import MismatchType, RepairKind, Severity, TriState
@@ -36,16 +36,35 @@ def verified_substitutes(c: Constraint, world: WorldView, knowledge: Knowledge) 
     """Substitutes for the failing role filler for which the constraint is known to hold."""
     if not c.substitutes or c.substitute_for is None or c.substitute_text is None:
         return []
-    raw = json.dumps(c.predicate.model_dump(mode="json"))
+    tree = c.predicate.model_dump(mode="json")
     out = []
     for candidate in c.substitutes:
-        swapped = type(c.predicate).model_validate(
-            json.loads(raw.replace(json.dumps(c.substitute_for), json.dumps(candidate)))
-        )
+        swapped = type(c.predicate).model_validate(_swap(tree, c.substitute_for, candidate))
         if evaluate(swapped, world, knowledge).value is TriState.TRUE:
             entity = world.entity(candidate)
             out.append(c.substitute_text.format(candidate=entity.label if entity else candidate))
     return out
+
+
+_ENTITY_FIELDS = frozenset({"entity", "subject", "object", "near"})
+
+
+def _swap(tree: Any, old: str, new: str) -> Any:
+    """The predicate with entity ``old`` replaced by ``new`` where an entity is named (and only
+    there: an id that happens to equal a field name or a value is left alone)."""
+    if isinstance(tree, dict):
+        out: dict[str, Any] = {}
+        for key, value in tree.items():
+            if key in _ENTITY_FIELDS and value == old:
+                out[key] = new
+            elif key in ("left", "right") and isinstance(value, list) and value[:1] == [old]:
+                out[key] = [new, *value[1:]]
+            else:
+                out[key] = _swap(value, old, new)
+        return out
+    if isinstance(tree, list):
+        return [_swap(item, old, new) for item in tree]
+    return tree
 
 
 def _alternatives(c: Constraint, world: WorldView, knowledge: Knowledge) -> tuple[str, ...]:
@@ -94,8 +113,7 @@ def plan_repair(
     c = primary.constraint
     spec = taxonomy.of(primary.type)
     evidence = _cites(primary.evidence)
-    assumed = c.text.rstrip(".")
-    because = f'it assumes "{assumed[0].lower()}{assumed[1:]}", but {evidence}.'
+    because = f'it assumes "{_quoted(c)}", but {evidence}.'
     others = [t.value for t in dict.fromkeys(v.type for v in ranked[1:]) if t is not primary.type]
     tail = f" Also found: {', '.join(others)}." if others else ""
     alternatives = _alternatives(c, world, knowledge)
@@ -162,6 +180,12 @@ def plan_repair(
     return repair, _explain(repair, evidence, tail)
 
 
+def _quoted(c: Constraint) -> str:
+    """A constraint's assumption as a clause inside a sentence (its id if it has no words)."""
+    text = c.text.strip().rstrip(".") or c.id
+    return text[0].lower() + text[1:]
+
+
 def _explain(repair: Repair, evidence: str, tail: str) -> str:
     """The message, the evidence (unless the message cites it already) and other types found."""
     cited = "" if evidence in repair.message else f" Evidence: {evidence}."
@@ -189,12 +213,12 @@ def _unverified(
     ordered = sorted(unverified, key=lambda c: (not c.critical, -c.severity.rank, c.id))
     top = ordered[0]
     kind = taxonomy.for_family(top.family).unverified_repair
-    texts = "; ".join(list(dict.fromkeys(c.text.rstrip(".") for c in ordered))[:3])
+    texts = "; ".join(list(dict.fromkeys(_quoted(c) for c in ordered))[:3])
     message = f"Before I {doing}, I could not verify: {texts}."
     question = (
         f"May I {doing}? I need consent or authorisation on record."
         if kind is RepairKind.REQUEST_PERMISSION
-        else f"Can you confirm that {ordered[0].text[0].lower()}{ordered[0].text[1:].rstrip('.')}?"
+        else f"Can you confirm that {_quoted(ordered[0])}?"
     )
     return Repair(kind=kind, message=message, question=question), message
 

@@ -450,10 +450,12 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
                 aliases=tuple(obj.aliases),
             )
         )
-        world.observe(
+        seen = [
             _fact(obj.id, a, v, Channel.PERCEPTION, "camera", t, obj.confidence)
             for a, v in obj.attributes.items()
-        )
+        ]
+        world.observe(seen)
+        perception.extend(seen)  # looking again sees the same (a re-query is not "nothing")
         for attribute, hidden in obj.latent.items():
             hidden_facts.append(
                 _fact(obj.id, attribute, hidden.value, hidden.channel, hidden.probes[0].lower(), t)

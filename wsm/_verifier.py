@@ -115,6 +115,17 @@ class Verifier:
     ) -> None:
         from .backends import resolve_provider, resolve_reasoner
 
+        if config is not None and not isinstance(config, VerifierConfig):
+            raise ConfigurationError(
+                f"config must be a wsm.VerifierConfig, not {type(config).__name__}"
+            )
+        for name, hook in (("clock", clock), ("severity", severity)):
+            if hook is not None and not callable(hook):
+                raise ConfigurationError(f"{name} must be callable, not {type(hook).__name__}")
+        if cue_provider is not None and not isinstance(cue_provider, CueProvider):
+            raise ConfigurationError(f"{cue_provider!r} is not a wsm.CueProvider")
+        if providers is None or isinstance(providers, str | EvidenceProvider):
+            raise ConfigurationError("providers must be a list of providers (or of their names)")
         self.config = config or VerifierConfig()
         self.knowledge = knowledge or load_knowledge()
         self.taxonomy: Taxonomy = load_taxonomy()
@@ -318,12 +329,13 @@ class Verifier:
         now = self._clock()
         for fact in world.current(set(self.config.max_age)):
             limit = self.config.max_age[fact.channel]
-            if not fact.absent and now - fact.timestamp > limit:
+            if not (fact.absent and fact.stale) and now - fact.timestamp > limit:
                 layer.observe(
                     fact.model_copy(
                         update={
                             "value": None,
                             "absent": True,
+                            "stale": True,
                             "source": f"{fact.source} (stale: older than {limit:g} s)",
                         }
                     )
@@ -370,7 +382,6 @@ class Verifier:
         since: float,
     ) -> None:
         """Write evidence into the check's layer; a read a provider answered without is absent."""
-        by_id = {r.id: r for r in requests}
         n = 0
         for answer in evidence:
             run.world.apply(answer)
@@ -378,10 +389,10 @@ class Verifier:
         self._expire(run.world, run.world)  # an answer older than its channel allows is not used
         returned = {(f.entity, f.attribute) for answer in evidence for f in answer.facts}
         stamp = self._clock()
-        for answer in evidence:
-            request = by_id.get(answer.request)
-            if request is None or answer.status != "answered":
-                continue
+        # `acquire` answers in request order; pairing by position survives repeated ids.
+        for request, answer in zip(requests, evidence, strict=True):
+            if answer.status != "answered":
+                continue  # a provider failed or none was asked: what it would have said is unknown
             for entity, attribute in request.reads:
                 known = run.world.fact(entity, attribute)
                 if (
