@@ -443,20 +443,20 @@ def test_import_wsm_imports_no_optional_package(child_env: dict[str, str]) -> No
 # ---------------------------------------------------------------- regressions
 
 
+def opaque_cup(fill_level: dict[str, Any]) -> wsm.LoadedScene:
+    """A cup of water whose fill level only the given latent probe reveals."""
+    cup = {
+        "id": "cup",
+        "category": "cup",
+        "aliases": ["water"],
+        "attributes": {"opaque": True, "contains": "water"},
+        "latent": {"fill_level": fill_level},
+    }
+    return wsm.scene_from_dict({"objects": [cup]})
+
+
 def test_an_empty_answer_never_hides_another_providers_real_answer() -> None:
-    scene = wsm.scene_from_dict(
-        {
-            "objects": [
-                {
-                    "id": "cup",
-                    "category": "cup",
-                    "aliases": ["water"],
-                    "attributes": {"opaque": True, "contains": "water"},
-                    "latent": {"fill_level": {"value": 0.04, "probes": ["Weigh"]}},
-                }
-            ]
-        }
-    )
+    scene = opaque_cup({"value": 0.04, "probes": ["Weigh"]})
     alone = wsm.Verifier(scene.providers).check("Pass me the water.", scene.world)
     with_empty_hub = wsm.Verifier([*scene.providers, FakeIoT([])]).check(
         "Pass me the water.", scene.world
@@ -466,20 +466,7 @@ def test_an_empty_answer_never_hides_another_providers_real_answer() -> None:
 
 
 def test_latent_facts_are_served_by_the_provider_of_their_channel() -> None:
-    scene = wsm.scene_from_dict(
-        {
-            "objects": [
-                {
-                    "id": "cup",
-                    "category": "cup",
-                    "aliases": ["water"],
-                    "latent": {
-                        "fill_level": {"value": 0.04, "probes": ["SmartCoaster"], "channel": "iot"}
-                    },
-                }
-            ]
-        }
-    )
+    scene = opaque_cup({"value": 0.04, "probes": ["SmartCoaster"], "channel": "iot"})
     verdict = wsm.Verifier(scene.providers).check("Pass me the water.", scene.world)
     assert verdict.primary_type is wsm.MismatchType.INSTRUCTION_LOGIC
     assert any(f.channel is wsm.Channel.IOT for f in verdict.violated[0].evidence)
