@@ -3,50 +3,32 @@
 ``wsm check --scene FILE "instruction"`` prints a readable verdict (``--json`` for the Verdict as
 JSON). Exit codes: 0 the instruction may proceed; 1 the robot must not proceed as instructed (a
 repair is needed); 2 bad input (missing or invalid file, empty instruction).
+
+Each subcommand lives in its own module under ``wsm._cli``; this module only wires them together.
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 from collections.abc import Sequence
 from typing import TextIO
 
-from pydantic import BaseModel
-
+from ._cli import _check
+from ._cli._check import render
+from ._cli._common import EXIT_BAD_INPUT, EXIT_INTERVENE, EXIT_PROCEED, Parser
 from ._errors import WsmError
-from ._model import Verdict
 
-__all__ = ["main"]
+__all__ = ["EXIT_BAD_INPUT", "EXIT_INTERVENE", "EXIT_PROCEED", "main", "render"]
 
-EXIT_PROCEED = 0
-EXIT_INTERVENE = 1
-EXIT_BAD_INPUT = 2
-DEFAULT_SCENE = "case01_toy_cup"
+# Subcommand modules, in the order `wsm --help` lists them.
+_SUBCOMMANDS = (_check,)
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # type: ignore[override]
-        self.exit(EXIT_BAD_INPUT, f"wsm: error: {message}\n")
-
-
-def _build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="wsm", description="Check robot instructions for world-state mismatches.")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    check = sub.add_parser("check", help="check one instruction against a scene")
-    check.add_argument("instruction", nargs="?", help="the instruction (default: the scene's own)")
-    check.add_argument(
-        "--scene",
-        default=DEFAULT_SCENE,
-        help=f"scene file, or the name of a bundled scene (default: {DEFAULT_SCENE})",
-    )
-    check.add_argument("--speaker", help="who gives the instruction (default: the scene's speaker)")
-    check.add_argument("--json", action="store_true", help="print the Verdict as JSON")
-    check.add_argument("--trace", action="store_true", help="also print the pipeline trace")
-    sub.add_parser("scenes", help="list the bundled scenes")
-    schema = sub.add_parser("schema", help="print a JSON Schema")
-    schema.add_argument("model", choices=["scene", "verdict", "world", "hypothesis", "revision"])
+def _build_parser() -> Parser:
+    parser = Parser(prog="wsm", description="Check robot instructions for world-state mismatches.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
+    for module in _SUBCOMMANDS:
+        module.register(sub)
     return parser
 
 
@@ -55,101 +37,14 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
     out = out or sys.stdout
     args = _build_parser().parse_args(argv)
     try:
-        if args.command == "scenes":
-            return _scenes(out)
-        if args.command == "schema":
-            return _schema(args.model, out)
-        return _check(args, out)
+        code: int = args.func(args, out)
+        return code
     except WsmError as exc:
         print(f"wsm: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except BrokenPipeError:  # output piped into `head` and closed early
         sys.stderr.close()
         return EXIT_PROCEED
-
-
-def _check(args: argparse.Namespace, out: TextIO) -> int:
-    from ._scene import load_scene
-    from ._verifier import Verifier
-
-    scene = load_scene(args.scene)
-    instruction = args.instruction if args.instruction is not None else scene.scene.instruction
-    if instruction is None or not instruction.strip():
-        print("wsm: error: instruction must be a non-empty string", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    context = scene.context
-    if args.speaker:
-        context = context.model_copy(update={"speaker": args.speaker})
-    verdict = Verifier(scene.providers).check(instruction, scene.world, context)
-    if args.json:
-        out.write(verdict.model_dump_json(indent=2) + "\n")
-    else:
-        out.write(render(verdict, trace=args.trace))
-    return EXIT_PROCEED if verdict.proceed else EXIT_INTERVENE
-
-
-def render(verdict: Verdict, *, trace: bool = False) -> str:
-    """A verdict as readable text."""
-    lines = [f"Instruction: {verdict.instruction}"]
-    if verdict.wsm:
-        types = ", ".join(t.value for t in verdict.types)
-        lines.append(
-            f"Mismatch:    {verdict.primary_type.value if verdict.primary_type else '-'} "
-            f"(severity {verdict.severity.value}; all: {types})"
-        )
-    else:
-        lines.append("Mismatch:    none verified")
-    lines.append(f"Decision:    {verdict.repair.kind.value}")
-    lines.append(f"Say:         {verdict.repair.message}")
-    if verdict.repair.question:
-        lines.append(f"Ask:         {verdict.repair.question}")
-    for alt in verdict.repair.alternatives:
-        lines.append(f"Alternative: {alt}")
-    for step in verdict.repair.inserted_steps:
-        lines.append(f"Plan step:   {step}")
-    for v in verdict.violated:
-        lines.append(f"Failed:      {v.constraint.text}")
-        for fact in v.evidence:
-            lines.append(f"  evidence:  {fact.cite()}")
-    for text in verdict.unverifiable:
-        lines.append(f"Unverified:  {text}")
-    d = verdict.delta
-    lines.append(
-        f"Delta:       {d.total:.3f} (physical {d.physical:.2f}, digital {d.digital:.2f}, "
-        f"normative {d.normative:.2f}, intent {d.intent:.2f}); tau {d.tau:.3f}; "
-        f"admissible {'yes' if verdict.admissible else 'no'}"
-    )
-    sources = ", ".join(c.value for c in verdict.evidence_sources) or "none"
-    lines.append(f"Sources:     {sources}")
-    if trace:
-        for entry in verdict.trace:
-            lines.append(f"  [{entry.step}] {entry.detail} ({entry.elapsed_ms:.2f} ms)")
-    return "\n".join(lines) + "\n"
-
-
-def _scenes(out: TextIO) -> int:
-    from ._scene import bundled_scenes, load_scene
-
-    for path in bundled_scenes():
-        scene = load_scene(path).scene
-        out.write(f"{path.stem:32s} {scene.instruction or '':45s} {scene.name}\n")
-    return EXIT_PROCEED
-
-
-def _schema(model: str, out: TextIO) -> int:
-    from ._model import Hypothesis, Revision
-    from ._scene import Scene
-    from ._world import WorldSnapshot
-
-    models: dict[str, type[BaseModel]] = {
-        "scene": Scene,
-        "verdict": Verdict,
-        "world": WorldSnapshot,
-        "hypothesis": Hypothesis,
-        "revision": Revision,
-    }
-    out.write(json.dumps(models[model].model_json_schema(), indent=2) + "\n")
-    return EXIT_PROCEED
 
 
 if __name__ == "__main__":  # pragma: no cover
