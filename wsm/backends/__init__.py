@@ -48,9 +48,17 @@ def _unknown(kind: str, name: str, choices: list[str]) -> ConfigurationError:
 
 
 def resolve_reasoner(
-    name: str, registry: Mapping[str, Any] | None = None, *, knowledge: Knowledge | None = None
+    name: str,
+    registry: Mapping[str, Any] | None = None,
+    *,
+    knowledge: Knowledge | None = None,
+    **options: Any,
 ) -> Reasoner:
-    """Build the reasoner a name refers to: ``"offline"``, or ``"NAME:ARG"`` for registered ones."""
+    """Build the reasoner a name refers to: ``"offline"``, or ``"NAME:ARG"`` for registered ones.
+
+    ``options`` (for example ``api_base``) are passed on to built-in factories; ``None`` values
+    are left out.
+    """
     base, _, arg = name.partition(":")
     factory = (registry or {}).get(base) or _BUILTIN_REASONERS.get(base)
     if factory is None:
@@ -59,6 +67,7 @@ def resolve_reasoner(
             raise _unknown("reasoner", base, known_reasoners(registry))
         factory = ep.load()
     kwargs: dict[str, Any] = {"knowledge": knowledge}
+    kwargs.update({k: v for k, v in options.items() if v is not None})
     if arg:
         kwargs["model"] = arg
     reasoner = (
