@@ -23,7 +23,7 @@ def add_reasoner_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--llm",
         metavar="MODEL",
-        help="reason with an LLM through litellm (e.g. openai/gpt-4o); default: the offline reasoner",
+        help="reason with an LLM through litellm (e.g. openai/gpt-4o); default: offline",
     )
     parser.add_argument(
         "--api-base", metavar="URL", help="endpoint of the LLM (e.g. a local server)"
