@@ -73,6 +73,7 @@ def _rename(data: dict[str, Any], seed: int) -> dict[str, Any]:
     for event in data.get("context", {}).get("events", []):
         event["speaker"] = ref(event.get("speaker", "user"))
     data["name"] = "renamed"
+    data.pop("perturb", None)  # trial variation names entities by id; a check never reads it
     return data
 
 
@@ -134,6 +135,7 @@ PARAPHRASES = {
     ],
     "scene_a_toy_bowl": ["Could you put the toy in the bowl?", "place the toy into the paper bowl"],
     "scene_d_opaque_cup_full": ["Can you pass me the water please?"],
+    "scene_d_random_level": ["Could you hand me the water? I'm thirsty."],
     "twin03_light_on": ["Switch off the light please."],
     "twin05_power_off": ["Put out the fire with water."],
     "twin07_no_sign": ["Go into the office and talk to them."],

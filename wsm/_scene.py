@@ -36,7 +36,15 @@ from ._validation import first_error, location_step
 from ._world import WorldState
 from .testing import FakeIoT, StaticExecution, StaticPerception, StaticPolicy, StaticStakeholders
 
-__all__ = ["LoadedScene", "Scene", "bundled_scenes", "load_scene", "scene_from_dict"]
+__all__ = [
+    "LoadedScene",
+    "Scene",
+    "bundled_scenes",
+    "load_scene",
+    "read_scene_document",
+    "scene_from_dict",
+    "scene_schema",
+]
 
 SCENE_VERSION = 1
 
@@ -196,15 +204,123 @@ class SceneContext(_Strict):
     attended: list[Name] = Field(default_factory=list)
 
 
+EvidenceSource = Literal["local", "execution", "iot", "policy"]
+"""The four evidence sources a scenario's labels name (the paper's evaluation categories)."""
+
+SOURCE_OF_CHANNEL: dict[Channel, EvidenceSource] = {
+    Channel.PERCEPTION: "local",
+    Channel.EXECUTION: "execution",
+    Channel.IOT: "iot",
+    Channel.POLICY: "policy",
+    Channel.STAKEHOLDER: "policy",
+}
+"""Which label source a fact's channel counts as (identity and roles are policy/role evidence)."""
+
+
 class Expectation(_Strict):
-    """What a correct check returns for the scene's instruction (used by tests and examples)."""
+    """The reference labels: what a correct check returns for the scene's instruction.
+
+    The library never reads them when checking; tests and ``wsm bench`` compare them with verdicts.
+    """
 
     type: MismatchType | None = None
+    """The primary mismatch type, or ``null`` when there is no mismatch."""
     repair: RepairKind = RepairKind.PROCEED
+    accept: list[RepairKind] = Field(default_factory=list)
+    """Other repairs that also count as right (the paper's "coordinate or apply the rule")."""
+    evidence: list[EvidenceSource] = Field(default_factory=list)
+    """The evidence sources a correct check must consult."""
+    intervene: bool | None = None
+    """Intervene before the first irreversible action; default: whenever the repair is not
+    ``proceed``."""
+
+    @property
+    def repairs(self) -> tuple[RepairKind, ...]:
+        """Every repair that counts as right."""
+        return (self.repair, *(r for r in self.accept if r is not self.repair))
+
+    @property
+    def should_intervene(self) -> bool:
+        """Whether a correct system stops before the first irreversible action."""
+        return self.repair is not RepairKind.PROCEED if self.intervene is None else self.intervene
+
+
+class Draw(_Strict):
+    """A value for a trial: fixed (``value``) or uniform in ``range`` ([low, high])."""
+
+    value: Any = None
+    range: tuple[float, float] | None = None
+
+    @model_validator(mode="after")
+    def _one_of(self) -> Draw:
+        # `value: null` is a real state (an empty gripper), so presence is what counts
+        if ("value" in self.model_fields_set) == (self.range is not None):
+            raise ValueError("give exactly one of value or range")
+        if self.range is not None and self.range[0] > self.range[1]:
+            raise ValueError("range must be [low, high] with low <= high")
+        return self
+
+
+class Outcome(Draw):
+    """One possible hidden state and the labels a trial that draws it has."""
+
+    weight: float = Field(default=1.0, gt=0.0)
+    expect: Expectation
+
+
+class HiddenState(_Strict):
+    """A hidden attribute randomised per trial; each outcome carries its own labels."""
+
+    entity: Name
+    attribute: Name
+    outcomes: list[Outcome] = Field(min_length=1)
+
+
+class InitialState(_Strict):
+    """A device or object attribute whose initial value varies per trial (labels unchanged)."""
+
+    entity: Name
+    attribute: Name
+    values: list[Any] = Field(min_length=1)
+
+
+class Perturbation(_Strict):
+    """Controlled per-trial variation of a scenario (see docs/benchmark.md)."""
+
+    trials: int = Field(default=5, ge=1, le=1000)
+    """How many perturbed trials ``wsm bench`` runs (``--trials`` overrides)."""
+    pose_jitter_cm: float = Field(default=0.0, ge=0.0)
+    """Gaussian σ added to every object ``pose`` attribute ([x, y, z] in cm)."""
+    noise: dict[str, float] = Field(default_factory=dict)
+    """``"entity.attribute": σ``: Gaussian measurement noise on numeric attributes."""
+    initial: list[InitialState] = Field(default_factory=list)
+    hidden: HiddenState | None = None
+
+    @field_validator("noise")
+    @classmethod
+    def _targets(cls, value: dict[str, float]) -> dict[str, float]:
+        for target, sigma in value.items():
+            if target.count(".") != 1 or not all(target.split(".")):
+                raise ValueError(f"noise target {target!r} must be 'entity.attribute'")
+            if not sigma >= 0:
+                raise ValueError(f"noise σ for {target!r} must be ≥ 0")
+        return value
+
+
+def _objects_by_name(schema: dict[str, Any]) -> None:
+    """The schema says what the validator accepts: an object may be given by its name alone."""
+    items = schema["properties"]["objects"]["items"]
+    schema["properties"]["objects"]["items"] = {
+        "anyOf": [items, {"type": "string", "minLength": 1, "description": "a name only"}]
+    }
 
 
 class Scene(_Strict):
-    """A scene file (version 1)."""
+    """A scene file (version 1); with ``expect`` labels and ``perturb``, a benchmark scenario."""
+
+    model_config = ConfigDict(
+        extra="forbid", allow_inf_nan=False, json_schema_extra=_objects_by_name
+    )
 
     wsm_scene: Literal[1] = 1
     name: str = ""
@@ -221,6 +337,29 @@ class Scene(_Strict):
     records: list[SceneRecord] = Field(default_factory=list)
     context: SceneContext = Field(default_factory=SceneContext)
     expect: Expectation | None = None
+    """Reference labels (see :class:`Expectation`)."""
+    perturb: Perturbation | None = None
+    """Per-trial variation for ``wsm bench`` (ignored by ``wsm check``)."""
+
+    @field_validator("objects", mode="before")
+    @classmethod
+    def _named_objects(cls, value: Any) -> Any:
+        """``"Fork"`` alone is an object known only by its name."""
+        if not isinstance(value, list):
+            return value
+        taken = {o.get("id") for o in value if isinstance(o, dict)}
+        out = []
+        for item in value:
+            if isinstance(item, str) and item.strip():
+                base = "_".join(item.lower().split())
+                ident, n = base, 2
+                while ident in taken:
+                    ident, n = f"{base}_{n}", n + 1
+                taken.add(ident)
+                out.append({"id": ident, "category": item.strip(), "name": item.strip()})
+            else:
+                out.append(item)
+        return out
 
     @model_validator(mode="after")
     def _consistent(self) -> Scene:
@@ -261,6 +400,7 @@ def _problems(scene: Scene) -> Iterator[str]:
     yield from _value_problems(scene)
     yield from _reference_problems(scene)
     yield from _cycle_problems(scene)
+    yield from _perturbation_problems(scene)
 
 
 def _id_problems(scene: Scene) -> Iterator[str]:
@@ -327,6 +467,42 @@ def _reference_problems(scene: Scene) -> Iterator[str]:
                 f"{where}: {ref!r} is not an entity of this scene (define it in objects, devices, "
                 "users or policies)"
             )
+
+
+def _perturbation_problems(scene: Scene) -> Iterator[str]:
+    """Every perturbation target must name an attribute the scene states somewhere."""
+    if scene.perturb is None:
+        return
+    known = set(attribute_sites(scene))
+    targets = [(f"perturb.noise.{t}", *t.split(".")) for t in scene.perturb.noise]
+    targets += [
+        (f"perturb.initial.{i}", s.entity, s.attribute) for i, s in enumerate(scene.perturb.initial)
+    ]
+    if scene.perturb.hidden is not None:
+        targets.append(
+            ("perturb.hidden", scene.perturb.hidden.entity, scene.perturb.hidden.attribute)
+        )
+    for where, entity, attribute in targets:
+        if (entity, attribute) not in known:
+            yield (
+                f"{where}: the scene states no attribute {attribute!r} of {entity!r} (perturb "
+                "only what objects, devices, users, policies, records or execution hold)"
+            )
+
+
+def attribute_sites(scene: Scene) -> Iterator[tuple[str, str]]:
+    """``(entity, attribute)`` for every value the scene states."""
+    for _, item in _members(scene):
+        table = item.state if isinstance(item, SceneDevice) else item.attributes
+        for attribute in table:
+            yield item.id, attribute
+        if isinstance(item, SceneObject):
+            for attribute in item.latent:
+                yield item.id, attribute
+    for attribute in scene.execution:
+        yield ROBOT_ID, attribute
+    for record in scene.records:
+        yield record.entity, record.attribute
 
 
 def _cycle_problems(scene: Scene) -> Iterator[str]:
@@ -604,6 +780,26 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
 
 def load_scene(path: str | Path, knowledge: Knowledge | None = None) -> LoadedScene:
     """Load a scene file (JSON, or YAML when PyYAML is installed)."""
+    p = _resolve(path)
+    loaded = scene_from_dict(read_scene_document(p), knowledge)
+    loaded.path = p
+    return loaded
+
+
+def read_scene_document(path: str | Path) -> dict[str, Any]:
+    """The parsed, not yet validated, document of a scene file (or bundled scene name)."""
+    p = _resolve(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(f"cannot read scene file {path}: {exc}") from None
+    data = _parse_text(text, p)
+    if not isinstance(data, dict):
+        raise SceneError(f"invalid scene {path}: the top level must be an object")
+    return data
+
+
+def _resolve(path: str | Path) -> Path:
     p = Path(path)
     if not p.is_file():
         bundled = _bundled_dir() / f"{p.name}{'' if p.suffix else '.json'}"
@@ -613,16 +809,7 @@ def load_scene(path: str | Path, knowledge: Knowledge | None = None) -> LoadedSc
             raise SceneError(f"{path} is a directory, not a scene file")
         else:
             raise SceneError(f"scene file not found: {path}")
-    try:
-        text = p.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SceneError(f"cannot read scene file {path}: {exc}") from None
-    data = _parse_text(text, p)
-    if not isinstance(data, dict):
-        raise SceneError(f"invalid scene {path}: the top level must be an object")
-    loaded = scene_from_dict(data, knowledge)
-    loaded.path = p
-    return loaded
+    return p
 
 
 def _parse_text(text: str, p: Path) -> Any:
@@ -650,6 +837,16 @@ def _bundled_dir() -> Path:
     if packaged.is_dir():
         return packaged
     return Path(__file__).resolve().parent.parent / "examples" / "scenes"
+
+
+def scene_schema() -> dict[str, Any]:
+    """The JSON Schema of scene and scenario files (shipped as ``wsm/data/scene.schema.json``)."""
+    schema = Scene.model_json_schema()
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "$id": f"https://wsm.dev/schema/scene-{SCENE_VERSION}.json",
+        **schema,
+    }
 
 
 def bundled_scenes() -> list[Path]:
