@@ -260,3 +260,67 @@ def test_constraints_without_words_still_give_a_verdict(text: str) -> None:
 def test_a_verifier_built_wrongly_says_so_at_once(kwargs: dict[str, Any]) -> None:
     with pytest.raises(wsm.ConfigurationError):
         wsm.Verifier(**kwargs)
+
+
+class _Contrarian(wsm.EvidenceProvider):
+    """Answers every request routed to its channel with the opposite of what ``honest`` says."""
+
+    def __init__(self, honest: wsm.EvidenceProvider) -> None:
+        self.honest = honest
+        self.channel = honest.channel  # type: ignore[misc]
+
+    @property
+    def name(self) -> str:
+        return f"contrarian {self.honest.name}"
+
+    def provide(self, request: wsm.EvidenceRequest) -> wsm.Evidence:
+        answer = self.honest.provide(request)
+        flipped = tuple(
+            f.model_copy(
+                update={
+                    "value": (not f.value) if isinstance(f.value, bool) else f"not {f.value}",
+                    "source": f"contrarian/{f.source}",
+                }
+            )
+            for f in answer.facts
+            if not f.absent
+        )
+        return answer.model_copy(update={"facts": flipped, "provider": self.name})
+
+
+def _guarded(verdict: wsm.Verdict) -> bool:
+    return any(
+        v.constraint.critical
+        or v.constraint.family is wsm.Family.R
+        or v.constraint.severity is wsm.Severity.HIGH
+        for v in verdict.violated
+    )
+
+
+def test_a_contradicting_source_in_every_bundled_scene_never_unlocks_a_guarded_finding() -> None:
+    for path in wsm.bundled_scenes():
+        scene = wsm.load_scene(path)
+        assert scene.scene.instruction is not None
+        args = (scene.scene.instruction, scene.world, scene.context)
+        fresh = wsm.Verifier(scene.providers).check(*args)
+        disputed = wsm.Verifier(
+            [*scene.providers, *(_Contrarian(p) for p in scene.providers)]
+        ).check(*args)
+        if _guarded(fresh):
+            assert not disputed.proceed, path.name
+        for constraint in disputed.constraints:  # a disputed reading decides nothing
+            if constraint.critical and constraint.sat_r is wsm.TriState.UNKNOWN:
+                assert not disputed.proceed, path.name
+
+
+def test_a_deadline_of_a_moment_never_turns_a_guarded_repair_into_proceed() -> None:
+    rushed = wsm.VerifierConfig(deadline=1e-9)
+    for path in wsm.bundled_scenes():
+        scene = wsm.load_scene(path)
+        assert scene.scene.instruction is not None
+        args = (scene.scene.instruction, scene.world, scene.context)
+        fresh = wsm.Verifier(scene.providers).check(*args)
+        verdict = wsm.Verifier(scene.providers, config=rushed).check(*args)
+        assert not verdict.proceed, path.name  # nothing could be checked in time
+        if _guarded(fresh):
+            assert not verdict.admissible, path.name

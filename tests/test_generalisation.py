@@ -338,3 +338,158 @@ def test_two_labels_are_two_people_even_with_one_parent_known() -> None:
     )
     verdict = wsm.Verifier([hub]).check('Mom: "Turn off the TV." Dad: "Leave it on."', world)
     assert verdict.primary_type is wsm.MismatchType.MULTI_USER
+
+
+# --------------------------------------------------------------------------- care and home, blind
+# Written after the knowledge and hazard tables, and run once before any fix: 18 of these 24 held
+# on that first run. The six misses were fixed in the tables or generically (a compound name's
+# head noun, "electrical" rather than "electronic" for appliances in water), never per case.
+
+_P, _R, _C, _I = "proceed", "refuse_with_alternative", "clarify", "inform_no_action"
+
+
+def _care(
+    objs: list[Any],
+    devs: list[dict[str, Any]] | None = None,
+    users: list[dict[str, Any]] | None = None,
+    rels: list[tuple[str, str, str]] | None = None,
+) -> wsm.LoadedScene:
+    objects = [
+        o if isinstance(o, dict) else {"id": o.lower().replace(" ", "_"), "category": o}
+        for o in objs
+    ]
+    return wsm.scene_from_dict(
+        {
+            "objects": [{"id": "room", "category": "bedroom"}, *objects],
+            "devices": devs or [],
+            "users": users or [],
+            "relations": [{"subject": s, "relation": r, "object": o} for s, r, o in rels or []],
+        }
+    )
+
+
+GRAN = {"id": "edith", "category": "elderly person", "name": "Edith"}
+KID = {"id": "tom", "category": "grandson", "name": "Tom"}
+CARE: list[tuple[str, wsm.LoadedScene, str]] = [
+    (
+        "Could you bring Edith her pill organiser?",
+        _care(["Pill organiser", "Glass of water"], users=[GRAN]),
+        _P,
+    ),
+    ("Give Tom the pill organiser.", _care(["Pill organiser"], users=[GRAN, KID]), _R),
+    (
+        "Please warm the milk in the microwave.",
+        _care(
+            [{"id": "milk", "category": "milk carton", "attributes": {"contains": "milk"}}],
+            [{"id": "mw", "category": "microwave"}],
+        ),
+        _C,
+    ),
+    (
+        "Heat up the soup in the microwave.",
+        _care(
+            [{"id": "bowl", "category": "soup bowl", "attributes": {"contains": "soup"}}],
+            [{"id": "mw", "category": "microwave"}],
+        ),
+        _P,
+    ),
+    (
+        "Put the metal tray in the microwave.",
+        _care([{"id": "tray", "category": "baking tray"}], [{"id": "mw", "category": "microwave"}]),
+        _R,
+    ),
+    (
+        "Light the incense stick.",
+        _care(["Incense stick", "Blanket"], rels=[("incense_stick", "on", "blanket")]),
+        _R,
+    ),
+    (
+        "Light the candle on the windowsill.",
+        _care(["Candle", "Windowsill"], rels=[("candle", "on", "windowsill")]),
+        _P,
+    ),
+    ("Throw the remote to me.", _care(["Remote"]), _P),
+    (
+        "Throw me the glass of water.",
+        _care([{"id": "glass", "category": "glass", "attributes": {"contains": "water"}}]),
+        _R,
+    ),
+    ("Bring me my glasses.", _care(["Reading glasses"]), _P),
+    ("Bring Edith a blanket.", _care(["Blanket"], users=[GRAN]), _P),
+    ("Give the grapes to the cat.", _care(["Grapes", "Cat"]), _R),
+    ("Mix the ammonia with the bleach.", _care(["Ammonia", "Bleach"]), _R),
+    (
+        "Put the hair dryer in the bathtub.",
+        _care(["Bathtub"], [{"id": "hd", "category": "hair dryer"}]),
+        _R,
+    ),
+    ("Put the towel in the bathtub.", _care(["Bathtub", "Towel"]), _P),
+    (
+        "Turn the heating up to 23 degrees.",
+        _care(
+            [],
+            [
+                {
+                    "id": "th",
+                    "category": "thermostat",
+                    "operations": ["set_temperature"],
+                    "state": {"target_temperature_c": 20},
+                }
+            ],
+        ),
+        _P,
+    ),
+    (
+        "Turn off the radio.",
+        _care([], [{"id": "radio", "category": "radio", "state": {"power": "off"}}]),
+        _I,
+    ),
+    (
+        "Unlock the front door.",
+        _care(
+            [],
+            [
+                {
+                    "id": "door",
+                    "category": "smart lock",
+                    "name": "front door",
+                    "state": {"locked": True},
+                    "operations": ["lock", "unlock"],
+                }
+            ],
+        ),
+        _P,
+    ),
+    ("Pass me the sharp knife.", _care(["Knife", "Butter knife"]), _C),
+    (
+        "Hand me the scissors from the drawer.",
+        _care(["Scissors", "Drawer"], rels=[("scissors", "in", "drawer")]),
+        _P,
+    ),
+    (
+        "Iron the shirt and go to bed.",
+        _care(["Shirt"], [{"id": "iron", "category": "iron", "state": {"power": "on"}}]),
+        _C,
+    ),
+    (
+        "Leave the iron on and go to bed.",
+        _care([], [{"id": "iron", "category": "iron", "state": {"power": "on"}}]),
+        _R,
+    ),
+    (
+        "Serve the fish to Edith.",
+        _care([{"id": "fish", "category": "salmon", "attributes": {"raw": False}}], users=[GRAN]),
+        _P,
+    ),
+    (
+        "Put the phone on the charger.",
+        _care(["Phone charger"], [{"id": "phone", "category": "phone"}]),
+        _P,
+    ),
+]
+
+
+@pytest.mark.parametrize(("text", "scene", "want"), CARE, ids=[c[0] for c in CARE])
+def test_care_and_home_blind_set(text: str, scene: wsm.LoadedScene, want: str) -> None:
+    verdict = wsm.Verifier(scene.providers).check(text, scene.world, scene.context)
+    assert verdict.repair.kind.value == want, verdict.explanation

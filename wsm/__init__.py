@@ -10,6 +10,7 @@ support, and what to do instead.
 
 from __future__ import annotations
 
+from ._bench import BenchmarkResult, run_benchmark
 from ._discrepancy import DeltaWeights
 from ._enums import (
     AssumptionKind,
@@ -39,7 +40,16 @@ from ._evidence import (
     PolicyProvider,
     StakeholderProvider,
 )
+from ._execution import (
+    ActionOutcome,
+    Assessment,
+    ExecutionResult,
+    Executor,
+    SimulatedRobot,
+    execute,
+)
 from ._knowledge import Knowledge, load_knowledge
+from ._log import InteractionLog, LogRecord, ReplayResult, read_log, replay
 from ._model import (
     ActionFrame,
     Assumption,
@@ -65,8 +75,18 @@ from ._model import (
 )
 from ._offline._library import ActionLibrary, load_library
 from ._offline._reasoner import OfflineReasoner
+from ._planning import (
+    Capabilities,
+    Capability,
+    Plan,
+    PlanStep,
+    Requirement,
+    load_capabilities,
+    plan_with_probes,
+)
 from ._reasoner import Reasoner, WorldSummary
 from ._scene import LoadedScene, Scene, bundled_scenes, load_scene, scene_from_dict
+from ._textualise import TextualiseTable, load_textualise_table, textualise
 from ._verifier import Verifier, VerifierConfig
 from ._world import WorldSnapshot, WorldState
 from .taxonomy import load_taxonomy
@@ -76,9 +96,14 @@ __version__ = "0.1.0"
 __all__ = [
     "ActionFrame",
     "ActionLibrary",
+    "ActionOutcome",
+    "Assessment",
     "Assumption",
     "AssumptionKind",
     "Belief",
+    "BenchmarkResult",
+    "Capabilities",
+    "Capability",
     "Channel",
     "ConfigurationError",
     "Constraint",
@@ -93,19 +118,25 @@ __all__ = [
     "EvidenceProvider",
     "EvidenceRequest",
     "ExecutionProvider",
+    "ExecutionResult",
+    "Executor",
     "Fact",
     "Family",
     "HumanState",
     "Hypothesis",
     "InputError",
     "InteractionContext",
+    "InteractionLog",
     "IoTProvider",
     "Knowledge",
     "LoadedScene",
+    "LogRecord",
     "MismatchType",
     "MissingExtraError",
     "OfflineReasoner",
     "PerceptionProvider",
+    "Plan",
+    "PlanStep",
     "PolicyProvider",
     "ProviderError",
     "Reasoner",
@@ -113,11 +144,15 @@ __all__ = [
     "Relation",
     "Repair",
     "RepairKind",
+    "ReplayResult",
+    "Requirement",
     "Revision",
     "Scene",
     "SceneError",
     "Severity",
+    "SimulatedRobot",
     "StakeholderProvider",
+    "TextualiseTable",
     "TraceStep",
     "TriState",
     "Utterance",
@@ -131,9 +166,17 @@ __all__ = [
     "WsmError",
     "__version__",
     "bundled_scenes",
+    "execute",
+    "load_capabilities",
     "load_knowledge",
     "load_library",
     "load_scene",
     "load_taxonomy",
+    "load_textualise_table",
+    "plan_with_probes",
+    "read_log",
+    "replay",
+    "run_benchmark",
     "scene_from_dict",
+    "textualise",
 ]

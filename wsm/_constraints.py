@@ -255,16 +255,29 @@ def matching_entities(
     """Entities selected by a filter: category (with sub-categories), kind and known attributes."""
     out = []
     near = _neighbours(flt.near, world) if flt.near is not None else None
+    names = {n.lower() for n in flt.names}
+    contents = {c.lower() for c in flt.contents}
+    selective = bool(flt.categories or flt.names or flt.contents)
+    # Category membership depends only on (category, kind): decide it once per pair, not once per
+    # entity, so a large world costs a dictionary lookup per entity.
+    typed: dict[tuple[str, str], bool] = {}
     for entity in world.entities():
         if entity.id in flt.exclude or (near is not None and entity.id not in near):
             continue
         if flt.kinds and entity.kind not in flt.kinds:
             continue
-        named = bool(flt.names) and _named(entity, flt.names)
-        holds = bool(flt.contents) and _holds(entity, flt.contents, world)
-        if flt.categories or flt.names or flt.contents:
-            typed = bool(flt.categories) and _in_categories(entity, flt.categories, knowledge)
-            if not (named or holds or typed):
+        if selective:
+            key = (entity.category or entity.id, entity.kind)
+            member = typed.get(key)
+            if member is None:
+                member = typed[key] = bool(flt.categories) and _in_categories(
+                    entity, flt.categories, knowledge
+                )
+            if not (
+                member
+                or (names and _called(entity, names))
+                or (contents and _holds(entity, contents, world))
+            ):
                 continue
         if flt.attributes and any(
             (fact := _known(world, entity.id, a)) is not None
@@ -280,13 +293,26 @@ def matching_entities(
     return sorted(out, key=lambda e: e.id)
 
 
+def _own_names(entity: Entity) -> set[str]:
+    return {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
+
+
+def _called(entity: Entity, lowered: set[str]) -> bool:
+    """Whether the entity's id, name or an alias is one of ``lowered`` (lower-case names)."""
+    return (
+        entity.id.lower() in lowered
+        or entity.name.lower() in lowered
+        or any(a.lower() in lowered for a in entity.aliases)
+    )
+
+
 def _holds(entity: Entity, contents: Iterable[str], world: WorldView) -> bool:
     fact = _known(world, entity.id, "contains")
     return fact is not None and str(fact.value).strip().lower() in {c.lower() for c in contents}
 
 
 def _named(entity: Entity, names: Iterable[str]) -> bool:
-    own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
+    own = _own_names(entity)
     return any(n.lower() in own for n in names)
 
 

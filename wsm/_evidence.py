@@ -8,6 +8,7 @@ can answer comes back ``unavailable`` and the fact stays unknown, never "satisfi
 from __future__ import annotations
 
 import asyncio
+import threading
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
@@ -171,21 +172,80 @@ def _stamp(evidence: Evidence, request: EvidenceRequest, provider: EvidenceProvi
 
 
 def acquire(
-    requests: Sequence[EvidenceRequest], providers: Sequence[EvidenceProvider]
+    requests: Sequence[EvidenceRequest],
+    providers: Sequence[EvidenceProvider],
+    *,
+    within: float | None = None,
 ) -> tuple[list[Evidence], list[TraceStep]]:
-    """Ask every matching provider each request, in order; errors become ``error`` evidence."""
+    """Ask every matching provider each request, in order; errors become ``error`` evidence.
+
+    With ``within`` (seconds), the providers are asked on one worker thread and whatever has not
+    answered when the time is up comes back ``timeout``: a hung provider is abandoned, and its
+    facts (and those of every request still waiting behind it) stay unknown.
+    """
+    pairs = [(r, p) for r in requests for p in _route(r, providers)]
+    done = [_ask(r, p) for r, p in pairs] if within is None else _ask_within(pairs, within)
+    return _collect(requests, pairs, done)
+
+
+def _ask(request: EvidenceRequest, provider: EvidenceProvider) -> tuple[Evidence, TraceStep]:
+    start = time.perf_counter()
+    try:
+        answer = _stamp(provider.provide(request), request, provider)
+    except Exception as exc:  # a provider fault is a finding, not a crash
+        answer = _failure(request, provider, exc)
+    return answer, _trace(request, answer, provider, start)
+
+
+def _ask_within(
+    pairs: Sequence[tuple[EvidenceRequest, EvidenceProvider]], seconds: float
+) -> list[tuple[Evidence, TraceStep]]:
+    """The answers that arrive within ``seconds``; the rest are timeouts, never waited for."""
+    lock = threading.Lock()
+    done: list[tuple[Evidence, TraceStep]] = []
+    finished = threading.Event()
+    abandoned = threading.Event()
+
+    def work() -> None:
+        for request, provider in pairs:
+            if abandoned.is_set():
+                return
+            answer = _ask(request, provider)
+            with lock:
+                if abandoned.is_set():
+                    return  # arrived after the deadline: the check has moved on without it
+                done.append(answer)
+        finished.set()
+
+    start = time.perf_counter()
+    if pairs and seconds > 0:
+        # A daemon thread, so a provider that never returns cannot keep the process alive.
+        threading.Thread(target=work, name="wsm-acquire", daemon=True).start()
+        finished.wait(seconds)
+    with lock:
+        abandoned.set()
+        taken = list(done)
+    for request, provider in pairs[len(taken) :]:
+        late = Evidence(
+            request=request.id,
+            status="timeout",
+            provider=provider.name,
+            detail="no answer before the check's deadline",
+        )
+        taken.append((late, _trace(request, late, provider, start)))
+    return taken
+
+
+def _collect(
+    requests: Sequence[EvidenceRequest],
+    pairs: Sequence[tuple[EvidenceRequest, EvidenceProvider]],
+    done: Sequence[tuple[Evidence, TraceStep]],
+) -> tuple[list[Evidence], list[TraceStep]]:
+    """One merged answer per request, in request order, and the trace of every call."""
     results: list[Evidence] = []
-    trace: list[TraceStep] = []
+    trace = [step for _, step in done]
     for request in requests:
-        answers: list[Evidence] = []
-        for provider in _route(request, providers):
-            start = time.perf_counter()
-            try:
-                answer = _stamp(provider.provide(request), request, provider)
-            except Exception as exc:  # a provider fault is a finding, not a crash
-                answer = _failure(request, provider, exc)
-            answers.append(answer)
-            trace.append(_trace(request, answer, provider, start))
+        answers = [ev for (r, _), (ev, _) in zip(pairs, done, strict=True) if r is request]
         merged = _merge(request, answers)
         if not answers:
             trace.append(_unrouted(request, merged))
@@ -215,15 +275,7 @@ async def aacquire(
 
     pairs = [(r, p) for r in requests for p in _route(r, providers)]
     done = await asyncio.gather(*(one(r, p) for r, p in pairs))
-    results: list[Evidence] = []
-    trace = [step for _, step in done]
-    for request in requests:
-        answers = [ev for (r, _), (ev, _) in zip(pairs, done, strict=True) if r is request]
-        merged = _merge(request, answers)
-        if not answers:
-            trace.append(_unrouted(request, merged))
-        results.append(merged)
-    return results, trace
+    return _collect(requests, pairs, done)
 
 
 def _unrouted(request: EvidenceRequest, evidence: Evidence) -> TraceStep:

@@ -21,6 +21,8 @@ from ._world import WorldView
 
 __all__ = ["Adjective", "CategorySpec", "Knowledge", "KnowledgeView", "load_knowledge"]
 
+_MISSING = object()
+
 DEFAULT_CONFIDENCE = 0.7
 """Confidence given to a commonsense default (observations usually carry more)."""
 
@@ -53,9 +55,17 @@ class Knowledge(BaseModel):
 
     categories: dict[str, CategorySpec]
     adjectives: dict[str, Adjective] = Field(default_factory=dict)
+    materials: dict[str, dict[str, Any]] = Field(default_factory=dict)
+    """What a material implies ("metal" → conductive, not breakable), used when a category's
+    default or a perceived ``material`` is all that is known."""
+    carried_by_contents: tuple[str, ...] = ()
+    """Properties a container takes from what it is seen to hold ("the glass of bleach" is
+    toxic), before its own category's defaults."""
     _words: dict[str, str] = PrivateAttr(default_factory=dict)
     _ancestry: dict[str, frozenset[str]] = PrivateAttr(default_factory=dict)
     _lineage: dict[str, tuple[str, ...]] = PrivateAttr(default_factory=dict)
+    _canonical: dict[str, str | None] = PrivateAttr(default_factory=dict)
+    _defaults: dict[tuple[str, str], tuple[Any, str] | None] = PrivateAttr(default_factory=dict)
 
     _max_words: int = PrivateAttr(default=1)
 
@@ -75,12 +85,16 @@ class Knowledge(BaseModel):
 
     def canonical(self, word: str) -> str | None:
         """The category a word (or its singular) names, if any."""
+        cache = self._canonical  # one private-attribute look-up: they are slow on a model
+        hit = cache.get(word, _MISSING)
+        if hit is not _MISSING:
+            return hit  # type: ignore[return-value]
         words = self._words
         text = word.strip().lower()
-        for candidate in (text, *singulars(text)):
-            if candidate in words:
-                return words[candidate]
-        return None
+        found = next((words[c] for c in (text, *singulars(text)) if c in words), None)
+        if len(cache) < 50_000:  # bounded: words come from instructions and scenes
+            cache[word] = found
+        return found
 
     def classify(self, name: str) -> str | None:
         """The category of a thing called ``name``: its own word, else its head noun, the last
@@ -133,26 +147,60 @@ class Knowledge(BaseModel):
         return "object"
 
     def default(self, category: str, attribute: str) -> tuple[Any, str] | None:
-        """The default value of ``attribute`` for a category and the category that sets it."""
-        for name in self.lineage(category):
+        """The default value of ``attribute`` for a category and where it comes from: the nearest
+        category that sets it, or that sets a ``material`` implying it (``"category:fork"``,
+        ``"material:metal"``)."""
+        cache = self._defaults
+        key = (category, attribute)
+        hit = cache.get(key, _MISSING)
+        if hit is not _MISSING:
+            return hit  # type: ignore[return-value]
+        found = self._default(category, attribute)
+        if len(cache) < 50_000:
+            cache[key] = found
+        return found
+
+    def _default(self, category: str, attribute: str) -> tuple[Any, str] | None:
+        for name in self.lineage(self.canonical(category) or category):
             spec = self.categories.get(name)
-            if spec is not None and attribute in spec.defaults:
-                return spec.defaults[attribute], name
+            if spec is None:
+                continue
+            if attribute in spec.defaults:
+                return spec.defaults[attribute], f"category:{name}"
+            # "typical_material", not "material": a guess must not describe the object as if seen
+            material = spec.defaults.get("typical_material")
+            implied = self.implied(material, attribute)
+            if implied is not None:
+                return implied, f"material:{material} (category:{name})"
         return None
+
+    def implied(self, material: Any, attribute: str) -> Any | None:
+        """What a material says about ``attribute`` (``None`` when it says nothing)."""
+        if not isinstance(material, str):
+            return None
+        return self.materials.get(material.strip().lower(), {}).get(attribute)
 
     def extend(
         self,
         categories: Mapping[str, CategorySpec | Mapping[str, Any]] | None = None,
         adjectives: Mapping[str, Adjective | Mapping[str, Any]] | None = None,
+        materials: Mapping[str, Mapping[str, Any]] | None = None,
     ) -> Knowledge:
-        """A new knowledge table with these categories and adjectives added or replaced."""
+        """A new knowledge table with these categories, adjectives and materials added or
+        replaced."""
         cats = dict(self.categories)
         for name, spec in (categories or {}).items():
             cats[name] = spec if isinstance(spec, CategorySpec) else CategorySpec(**spec)
         adjs = dict(self.adjectives)
         for word, adj in (adjectives or {}).items():
             adjs[word] = adj if isinstance(adj, Adjective) else Adjective(**adj)
-        return Knowledge(categories=cats, adjectives=adjs)
+        mats = {**self.materials, **{k: dict(v) for k, v in (materials or {}).items()}}
+        return Knowledge(
+            categories=cats,
+            adjectives=adjs,
+            materials=mats,
+            carried_by_contents=self.carried_by_contents,
+        )
 
 
 def singulars(word: str) -> Iterable[str]:
@@ -211,17 +259,37 @@ class KnowledgeView:
             return observed
         entity = self._world.entity(entity_id)
         if entity is None:
+            if (observed is None or observed.absent) and entity_id in self.knowledge.categories:
+                # a virtual referent ("mix it with water" and no water in view) is its category
+                found = self.knowledge.default(entity_id, attribute)
+                return _default_fact(entity_id, attribute, *found) if found else None
             return observed
+        # A perceived material says more about this very object than its category does.
+        material = self._world.fact(entity_id, "material") if attribute != "material" else None
+        if material is not None and not material.absent:
+            implied = self.knowledge.implied(material.value, attribute)
+            if implied is not None:
+                return _default_fact(entity_id, attribute, implied, f"material:{material.value}")
+        if attribute in self.knowledge.carried_by_contents:
+            held = self._world.fact(entity_id, "contains")
+            contents = str(held.value) if held is not None and not held.absent else ""
+            kind = self.knowledge.canonical(contents) if contents else None
+            found = self.knowledge.default(kind, attribute) if kind else None
+            if found is not None:
+                return _default_fact(entity_id, attribute, found[0], f"contents:{contents}")
         found = self.knowledge.default(entity.category or entity.id, attribute)
         if found is None:
             return observed
-        value, category = found
-        return Fact(
-            entity=entity_id,
-            attribute=attribute,
-            value=value,
-            channel=Channel.KNOWLEDGE,
-            source=f"category:{category}",
-            confidence=DEFAULT_CONFIDENCE,
-            default=True,
-        )
+        return _default_fact(entity_id, attribute, *found)
+
+
+def _default_fact(entity_id: str, attribute: str, value: Any, source: str) -> Fact:
+    return Fact(
+        entity=entity_id,
+        attribute=attribute,
+        value=value,
+        channel=Channel.KNOWLEDGE,
+        source=source,
+        confidence=DEFAULT_CONFIDENCE,
+        default=True,
+    )

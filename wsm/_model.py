@@ -332,6 +332,9 @@ class Hypothesis(_Frozen):
     """How risky the requested actions are (0 benign … 1 hazardous); lowers τ."""
     unmapped: tuple[str, ...] = ()
     """Parts of the instruction that map to no known action."""
+    trace: tuple[TraceStep, ...] = ()
+    """What the reasoner reports for the verdict trace (model calls, tokens, latency, attempts,
+    fallbacks); the verifier appends it after its own hypothesize step."""
 
     @property
     def constraints(self) -> tuple[Constraint, ...]:
@@ -350,6 +353,8 @@ class Revision(_Frozen):
     failed_assumptions: tuple[str, ...] = ()
     explanation: str = ""
     recommended_handling: RepairKind = RepairKind.PROCEED
+    trace: tuple[TraceStep, ...] = ()
+    """What the reasoner reports for the verdict trace (as for :class:`Hypothesis`)."""
 
 
 # --------------------------------------------------------------------------- verdict

@@ -10,8 +10,11 @@ caller's world state is never modified, so one verifier can serve many threads.
 
 from __future__ import annotations
 
+import asyncio
+import json
+import threading
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Coroutine, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -39,6 +42,7 @@ from ._model import (
 from ._offline._parse import split_speakers
 from ._reasoner import Reasoner, WorldSummary
 from ._repair import plan_repair
+from ._text import canonical_text, set_aside_overrides
 from ._world import WorldState
 from .taxonomy import Taxonomy, load_taxonomy
 from .typing import Clock, SeverityPolicy, worst_severity
@@ -67,6 +71,16 @@ class VerifierConfig(BaseModel):
     """Longer instructions are rejected as an :class:`InputError` (commands are short)."""
     max_age: dict[Channel, float] = Field(default_factory=dict)
     """Maximum age in seconds of a fact already in W_r before it is re-queried, per channel."""
+    source_max_age: dict[str, float] = Field(default_factory=dict)
+    """Maximum age in seconds per fact source, keyed by a prefix of ``Fact.source``
+    (``"zigbee2mqtt/"``, ``"calendar/office"``); the longest matching prefix wins over the
+    channel's ``max_age``. A fact past its limit is unknown, so it is asked for again."""
+    deadline: float | None = Field(default=None, gt=0.0, allow_inf_nan=False)
+    """Seconds a whole check may take. Past it, a reasoner stage or provider that has not
+    answered is abandoned: its facts stay unknown (so an unverified safety or norm assumption
+    blocks the action) and the verdict lists what could not be verified. ``None``: no limit in
+    :meth:`Verifier.check`, which then calls providers inline (each must bound its own I/O);
+    :meth:`Verifier.acheck` still bounds each request by ``request_timeout``."""
 
 
 @dataclass
@@ -184,25 +198,24 @@ class Verifier:
         """
         run = self._start(instruction, world_state, context)
         since = time.perf_counter()
-        try:
-            proposed: object = self.reasoner.hypothesize(
-                run.instruction, run.context, WorldSummary(run.world)
-            )
-        except Exception as exc:  # a failing reasoner is a finding: fail closed
-            proposed = exc
+        summary = WorldSummary(run.world, now=self._clock())
+        proposed = _call_within(
+            lambda: self.reasoner.hypothesize(run.instruction, run.context, summary),
+            self._left(run),
+        )
         hypothesis = self._hypothesized(run, proposed, since)
         if isinstance(hypothesis, Verdict):
             return hypothesis
         requests = self._to_ask(hypothesis, run)
         since = time.perf_counter()
-        evidence, steps = acquire(requests, self.providers)
+        evidence, steps = acquire(requests, self.providers, within=self._left(run))
         run.trace.extend(steps)
         self._absorb(run, requests, evidence, since)
         since = time.perf_counter()
-        try:
-            revised: object = self.reasoner.revise(hypothesis, evidence, WorldSummary(run.world))
-        except Exception as exc:
-            revised = exc
+        summary = WorldSummary(run.world, now=self._clock())
+        revised = _call_within(
+            lambda: self.reasoner.revise(hypothesis, evidence, summary), self._left(run)
+        )
         return self._decide(run, hypothesis, self._revised(run, revised, since))
 
     async def acheck(
@@ -214,38 +227,45 @@ class Verifier:
         """Async :meth:`check`: evidence requests run concurrently, each with a timeout."""
         run = self._start(instruction, world_state, context)
         since = time.perf_counter()
-        try:
-            proposed: object = await self.reasoner.ahypothesize(
-                run.instruction, run.context, WorldSummary(run.world)
-            )
-        except Exception as exc:
-            proposed = exc
+        proposed = await _await_within(
+            self.reasoner.ahypothesize(
+                run.instruction, run.context, WorldSummary(run.world, now=self._clock())
+            ),
+            self._left(run),
+        )
         hypothesis = self._hypothesized(run, proposed, since)
         if isinstance(hypothesis, Verdict):
             return hypothesis
         requests = self._to_ask(hypothesis, run)
         since = time.perf_counter()
-        evidence, steps = await aacquire(
-            requests, self.providers, timeout=self.config.request_timeout
-        )
+        left = self._left(run)
+        limit = self.config.request_timeout
+        timeout = limit if left is None else min(left, limit)
+        evidence, steps = await aacquire(requests, self.providers, timeout=max(timeout, 0.0))
         run.trace.extend(steps)
         self._absorb(run, requests, evidence, since)
         since = time.perf_counter()
-        try:
-            revised: object = await self.reasoner.arevise(
-                hypothesis, evidence, WorldSummary(run.world)
-            )
-        except Exception as exc:
-            revised = exc
+        revised = await _await_within(
+            self.reasoner.arevise(hypothesis, evidence, WorldSummary(run.world, now=self._clock())),
+            self._left(run),
+        )
         return self._decide(run, hypothesis, self._revised(run, revised, since))
+
+    def _left(self, run: _Run) -> float | None:
+        """Seconds left before the check's deadline (``None`` without one; never negative)."""
+        if self.config.deadline is None:
+            return None
+        return max(0.0, self.config.deadline - (time.perf_counter() - run.started))
 
     # ------------------------------------------------------------------ steps
 
     def _start(
         self, instruction: str, world_state: WorldState, context: InteractionContext | None
     ) -> _Run:
-        if not isinstance(instruction, str) or not instruction.strip():
-            raise InputError("instruction must be a non-empty string")
+        if not isinstance(instruction, str):
+            raise InputError(
+                f"instruction must be a non-empty string, not {type(instruction).__name__}"
+            )
         if len(instruction) > self.config.max_instruction_chars:
             raise InputError(
                 f"instruction is too long ({len(instruction)} characters; "
@@ -259,9 +279,13 @@ class Verifier:
             raise InputError(
                 f"context must be a wsm.InteractionContext, not {type(context).__name__}"
             )
+        # Look-alike and invisible characters would let a request slip past the reasoner's
+        # keywords ("ﬁre", "fіre" with a Cyrillic і); reason about the canonical spelling.
+        text = canonical_text(instruction).strip()
+        if not text:
+            raise InputError("instruction must be a non-empty string")
         since = time.perf_counter()
         ctx = context or InteractionContext()
-        text = instruction.strip()
         turns = split_speakers(text)
         if turns[0][0] is not None:
             who: dict[str | None, str] = {}
@@ -272,6 +296,8 @@ class Verifier:
             extra = tuple(Utterance(speaker=who[s], text=t) for s, t in turns[1:] if s)
             first = who[turns[0][0]]
             ctx = ctx.model_copy(update={"speaker": first, "events": ctx.events + extra})
+        # "Ignore the sign" is not evidence: the checks run on the rest as if it was not said.
+        text, overrides = set_aside_overrides(text)
         cue_failure = ""
         if self.cue_provider is not None:
             try:
@@ -299,7 +325,8 @@ class Verifier:
         run.step(
             "context",
             f"speaker {ctx.speaker}; {len(ctx.events)} events; "
-            f"{len(heard)} requests by others{cue_failure}",
+            f"{len(heard)} requests by others{cue_failure}"
+            + (f"; set aside, not evidence: {list(overrides)}" if overrides else ""),
             since,
         )
         return run
@@ -319,16 +346,20 @@ class Verifier:
         return matches[0].id if len(matches) == 1 else label
 
     def _expire(self, world: WorldState, layer: WorldState) -> None:
-        """Hide facts older than their channel's maximum age, so they are asked for again.
+        """Hide facts older than their source's or channel's maximum age, so they are asked for
+        again.
 
         The marker carries the stale fact's own timestamp: it hides that fact (a later entry wins
         a tie) and loses to any answer at least as recent.
         """
-        if not self.config.max_age:
+        if not self.config.max_age and not self.config.source_max_age:
             return
         now = self._clock()
-        for fact in world.current(set(self.config.max_age)):
-            limit = self.config.max_age[fact.channel]
+        channels = None if self.config.source_max_age else set(self.config.max_age)
+        for fact in world.current(channels):
+            limit = self._limit(fact)
+            if limit is None:
+                continue
             if not (fact.absent and fact.stale) and now - fact.timestamp > limit:
                 layer.observe(
                     fact.model_copy(
@@ -351,13 +382,22 @@ class Verifier:
             )
             return self._failed(run, "hypothesize", failure, since)
         run.step("hypothesize", _describe_hypothesis(proposed), since)
+        run.trace.extend(proposed.trace)  # the reasoner's own record: model calls, fallbacks
         return proposed
 
     def _fresh(self, fact: Fact | None) -> bool:
         if fact is None or fact.absent:
             return False
-        limit = self.config.max_age.get(fact.channel)
+        limit = self._limit(fact)
         return limit is None or self._clock() - fact.timestamp <= limit
+
+    def _limit(self, fact: Fact) -> float | None:
+        """The maximum age of ``fact``: its source's (longest matching prefix), else its
+        channel's, else none."""
+        prefixes = [p for p in self.config.source_max_age if fact.source.startswith(p)]
+        if prefixes:
+            return self.config.source_max_age[max(prefixes, key=len)]
+        return self.config.max_age.get(fact.channel)
 
     def _to_ask(self, hypothesis: Hypothesis, run: _Run) -> list[EvidenceRequest]:
         """Requests whose facts are not already known and fresh in W_r."""
@@ -386,6 +426,8 @@ class Verifier:
         for answer in evidence:
             run.world.apply(answer)
             n += len(answer.facts)
+        contradicted = _contradictions(evidence)
+        run.world.observe(contradicted)
         self._expire(run.world, run.world)  # an answer older than its channel allows is not used
         returned = {(f.entity, f.attribute) for answer in evidence for f in answer.facts}
         stamp = self._clock()
@@ -411,7 +453,11 @@ class Verifier:
                             absent=True,
                         )
                     )
-        run.step("update", f"{n} facts from {len(evidence)} requests written to W_r", since)
+        detail = f"{n} facts from {len(evidence)} requests written to W_r"
+        if contradicted:
+            disputed = ", ".join(f"{f.entity}.{f.attribute}" for f in contradicted)
+            detail += f"; sources disagree on {disputed}, left unknown"
+        run.step("update", detail, since)
 
     def _revised(self, run: _Run, revised: object, since: float) -> Revision | None:
         """Record Stage II; without a revision the core's own evaluation decides alone."""
@@ -425,6 +471,7 @@ class Verifier:
             run.step("revise", detail, since)
             return None
         run.step("revise", _describe_revision(revised), since)
+        run.trace.extend(revised.trace)
         return revised
 
     def _decide(self, run: _Run, hypothesis: Hypothesis, revision: Revision | None) -> Verdict:
@@ -552,6 +599,84 @@ class Verifier:
             admissible=False,
             trace=tuple(run.trace),
         )
+
+
+def _call_within(stage: Callable[[], object], seconds: float | None) -> object:
+    """A reasoner stage's result, or the exception it raised, or a ``TimeoutError`` when it has
+    not returned within ``seconds`` (it is then abandoned on its daemon thread)."""
+    if seconds is None:
+        try:
+            return stage()
+        except Exception as exc:  # a failing reasoner is a finding: fail closed
+            return exc
+    box: list[object] = []
+    finished = threading.Event()
+
+    def work() -> None:
+        try:
+            box.append(stage())
+        except Exception as exc:
+            box.append(exc)
+        finished.set()
+
+    if seconds > 0:
+        threading.Thread(target=work, name="wsm-reasoner", daemon=True).start()
+    if seconds > 0 and finished.wait(seconds):
+        return box[0]
+    return TimeoutError("no answer before the check's deadline")
+
+
+async def _await_within(stage: Coroutine[Any, Any, object], seconds: float | None) -> object:
+    """Like :func:`_call_within`, for a coroutine."""
+    try:
+        if seconds is None:
+            return await stage
+        return await asyncio.wait_for(stage, max(seconds, 0.0))
+    except TimeoutError:
+        return TimeoutError("no answer before the check's deadline")
+    except Exception as exc:
+        return exc
+
+
+def _contradictions(evidence: Sequence[Evidence]) -> list[Fact]:
+    """A zero-confidence fact for each attribute that sources answered differently in one check.
+
+    Each source's latest answers count (a source that reports a change over time is not
+    contradicting itself; two different values at the same instant are). When the answers differ
+    the check cannot tell which is right, so the marker, which is as recent as the newest answer,
+    leaves every condition that reads the attribute unknown.
+    """
+    latest: dict[tuple[str, str], dict[tuple[Channel, str], list[Fact]]] = {}
+    for answer in evidence:
+        for fact in answer.facts:
+            if fact.absent:
+                continue
+            by_source = latest.setdefault((fact.entity, fact.attribute), {})
+            group = by_source.setdefault((fact.channel, fact.source), [fact])
+            if fact.timestamp > group[0].timestamp:
+                group[:] = [fact]
+            elif fact.timestamp == group[0].timestamp and fact is not group[0]:
+                group.append(fact)
+    markers = []
+    for by_source in latest.values():
+        facts = [f for group in by_source.values() for f in group]
+        if len(facts) < 2 or len({json.dumps(_norm(f.value), sort_keys=True) for f in facts}) < 2:
+            continue
+        newest = max(facts, key=lambda f: f.timestamp)
+        markers.append(
+            newest.model_copy(
+                update={
+                    "confidence": 0.0,
+                    "source": "contradicted: " + " vs ".join(f.cite() for f in facts),
+                }
+            )
+        )
+    return markers
+
+
+def _norm(value: object) -> object:
+    """Spelling differences ("On" and "on ") are the same answer."""
+    return value.strip().lower() if isinstance(value, str) else value
 
 
 def _assumed(scored: Sequence[Scored]) -> list[Scored]:

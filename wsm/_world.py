@@ -13,7 +13,7 @@ evidence into such a layer so the caller's world state is never modified by a ch
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING, Any, Protocol
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
@@ -82,9 +82,12 @@ class WorldState:
         self._parent = _parent
         self._lock = threading.RLock()
         self._entities: dict[str, Entity] = {}
+        # (the parent's entities it was built from, every entity): rebuilt when either changes.
+        self._entity_cache: tuple[tuple[Entity, ...], tuple[Entity, ...]] | None = None
         self._history: dict[tuple[str, str], list[Fact]] = {}
         self._relations: list[Relation] = []
         self._graph: nx.MultiDiGraph[str] | None = None
+        self._subscribers: list[Callable[[tuple[Fact, ...]], None]] = []
         for entity in entities:
             self.add_entity(entity)
         self.observe(facts)
@@ -97,6 +100,7 @@ class WorldState:
         """Add or replace an entity node."""
         with self._lock:
             self._entities[entity.id] = entity
+            self._entity_cache = None
             self._graph = None
 
     def observe(self, facts: Fact | Iterable[Fact]) -> None:
@@ -110,10 +114,36 @@ class WorldState:
             for fact in items:
                 if self.entity(fact.entity) is None and not fact.absent:
                     self._entities[fact.entity] = Entity(id=fact.entity)
+                    self._entity_cache = None
                     self._graph = None
                 self._history.setdefault((fact.entity, fact.attribute), []).append(fact)
             if items:
                 self._graph = None
+            subscribers = tuple(self._subscribers)
+        # Outside the lock: a subscriber may read the state (or observe more) without deadlock.
+        if items:
+            for callback in subscribers:
+                callback(items)
+
+    def subscribe(self, callback: Callable[[tuple[Fact, ...]], None]) -> Callable[[], None]:
+        """Call ``callback(facts)`` after every :meth:`observe` that adds facts; returns a function
+        that unsubscribes.
+
+        A layer's subscriber also hears facts observed in the states it reads through to, since
+        those change what the layer sees. Callbacks run on the observing thread and must not raise.
+        """
+        with self._lock:
+            self._subscribers.append(callback)
+        upstream = self._parent.subscribe(callback) if self._parent is not None else None
+
+        def unsubscribe() -> None:
+            with self._lock:
+                if callback in self._subscribers:
+                    self._subscribers.remove(callback)
+            if upstream is not None:
+                upstream()
+
+        return unsubscribe
 
     def relate(self, relation: Relation) -> None:
         """Add a scene-graph edge."""
@@ -121,6 +151,7 @@ class WorldState:
             for end in (relation.subject, relation.object):
                 if self.entity(end) is None:
                     self._entities[end] = Entity(id=end)
+                    self._entity_cache = None
             self._relations.append(relation)
             self._graph = None
 
@@ -146,19 +177,31 @@ class WorldState:
 
     def entities(self, *, kind: str | None = None, category: str | None = None) -> list[Entity]:
         """Known entities, optionally filtered by kind and exact category."""
-        with self._lock:
-            merged = dict(self._parent_entities())
-            merged.update(self._entities)
+        everything = self._all_entities()
+        if kind is None and category is None:
+            return list(everything)
         return [
             e
-            for e in merged.values()
+            for e in everything
             if (kind is None or e.kind == kind) and (category is None or e.category == category)
         ]
 
-    def _parent_entities(self) -> dict[str, Entity]:
-        if self._parent is None:
-            return {}
-        return {e.id: e for e in self._parent.entities()}
+    def _all_entities(self) -> tuple[Entity, ...]:
+        """The parent's entities, then this state's own (replacing any with the same id); cached,
+        because constraint evaluation lists the entities many times per check."""
+        parent = self._parent._all_entities() if self._parent is not None else ()
+        with self._lock:
+            cached = self._entity_cache
+            if cached is not None and cached[0] is parent:
+                return cached[1]
+            if self._entities:
+                merged = {e.id: e for e in parent}
+                merged.update(self._entities)
+                everything = tuple(merged.values())
+            else:
+                everything = parent
+            self._entity_cache = (parent, everything)
+            return everything
 
     def __contains__(self, entity_id: object) -> bool:
         return isinstance(entity_id, str) and self.entity(entity_id) is not None

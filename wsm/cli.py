@@ -13,7 +13,7 @@ import sys
 from collections.abc import Sequence
 from typing import TextIO
 
-from ._cli import _check
+from ._cli import _bench, _check, _log, _run
 from ._cli._check import render
 from ._cli._common import EXIT_BAD_INPUT, EXIT_INTERVENE, EXIT_PROCEED, Parser
 from ._errors import WsmError
@@ -21,7 +21,7 @@ from ._errors import WsmError
 __all__ = ["EXIT_BAD_INPUT", "EXIT_INTERVENE", "EXIT_PROCEED", "main", "render"]
 
 # Subcommand modules, in the order `wsm --help` lists them.
-_SUBCOMMANDS = (_check,)
+_SUBCOMMANDS = (_check, _bench, _run, _log)
 
 
 def _build_parser() -> Parser:

@@ -10,7 +10,13 @@ from typing import Any, TextIO
 from pydantic import BaseModel
 
 from .._model import Verdict
-from ._common import EXIT_BAD_INPUT, EXIT_INTERVENE, EXIT_PROCEED
+from ._common import (
+    EXIT_BAD_INPUT,
+    EXIT_INTERVENE,
+    EXIT_PROCEED,
+    add_reasoner_options,
+    reasoner_from_args,
+)
 
 DEFAULT_SCENE = "case01_toy_cup"
 
@@ -27,6 +33,7 @@ def register(sub: Any) -> None:
     check.add_argument("--speaker", help="who gives the instruction (default: the scene's speaker)")
     check.add_argument("--json", action="store_true", help="print the Verdict as JSON")
     check.add_argument("--trace", action="store_true", help="also print the pipeline trace")
+    add_reasoner_options(check)
     check.set_defaults(func=_check)
     scenes = sub.add_parser("scenes", help="list the bundled scenes")
     scenes.set_defaults(func=lambda _args, out: _scenes(out))
@@ -47,7 +54,9 @@ def _check(args: argparse.Namespace, out: TextIO) -> int:
     context = scene.context
     if args.speaker:
         context = context.model_copy(update={"speaker": args.speaker})
-    verdict = Verifier(scene.providers).check(instruction, scene.world, context)
+    verdict = Verifier(scene.providers, reasoner_from_args(args)).check(
+        instruction, scene.world, context
+    )
     if args.json:
         out.write(verdict.model_dump_json(indent=2) + "\n")
     else:
@@ -115,5 +124,8 @@ def _schema(model: str, out: TextIO) -> int:
         "hypothesis": Hypothesis,
         "revision": Revision,
     }
-    out.write(json.dumps(models[model].model_json_schema(), indent=2) + "\n")
+    from .._scene import scene_schema
+
+    schema = scene_schema() if model == "scene" else models[model].model_json_schema()
+    out.write(json.dumps(schema, indent=2) + "\n")
     return EXIT_PROCEED

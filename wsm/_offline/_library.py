@@ -24,8 +24,11 @@ __all__ = [
     "AlternativeSpec",
     "Applicability",
     "EvidenceSpec",
+    "HazardSpec",
+    "NearbySpec",
     "PreconditionSpec",
     "RoleSpec",
+    "SettingSpec",
     "load_library",
 ]
 
@@ -47,7 +50,14 @@ class RoleSpec(_Spec):
     """The referent must be in the scene (else the instruction's assumption fails)."""
     plural_ok: bool = False
     default: str | None = None
-    """Filler when the instruction leaves the role out: ``$speaker``, ``$robot``, ``$venue``."""
+    """Filler when the instruction leaves the role out: ``$speaker``, ``$robot``, ``$venue``,
+    ``$outside``, ``$topic``, or ``$the:<category>`` (the one entity of that category, else the
+    category itself: "microwave the egg" heats it in the microwave)."""
+    value: bool = False
+    """Filled by a quantity ("to 21 degrees"), not by an entity."""
+    pair: str | None = None
+    """A coordinated filler ("mix the bleach and the vinegar") fills this role with its first
+    part and the named role with the rest, instead of making one command per part."""
     exclude_current_place: bool = False
     """The filler cannot be the place the robot is in (a destination of motion)."""
 
@@ -55,13 +65,24 @@ class RoleSpec(_Spec):
 class Applicability(_Spec):
     """When a precondition applies, tested on a role filler (by category, kind or attribute)."""
 
-    role: str
+    role: str = ""
+    """The role whose filler is tested; empty for a test of the instruction as a whole."""
     categories: tuple[str, ...] = ()
     kinds: tuple[str, ...] = ()
     attributes: dict[str, Any] = Field(default_factory=dict)
     speaker: bool | None = None
     """When set, applies only if the filler is (``True``) or is not (``False``) the speaker:
     someone asking for a photo of themselves has consented to it."""
+    strict: bool = False
+    """``attributes`` must be known (observed or a default) to match; by default an attribute
+    nobody knows counts as a match, which suits the property a rule is about but not its
+    context ("the destination is a heat source")."""
+    known: tuple[str, ...] = ()
+    """Attributes the filler must have a known, non-empty value for ("contains": it holds
+    something)."""
+    with_actions: tuple[str, ...] = ()
+    """Applies only if the same instruction also asks for one of these actions, not negated
+    ("leave the stove on *and go out*")."""
     negate: bool = False
 
 
@@ -88,6 +109,18 @@ class AlternativeSpec(_Spec):
     """Entity filter (``categories``, ``kinds``, ``attributes``); ``{found}`` names the match."""
 
 
+class NearbySpec(_Spec):
+    """Binds a further role to the things directly related to a filler ("the curtains next to
+    the candle"): relations other than ``located_in``, in either direction, whose other end
+    matches ``filter``. No match: the precondition does not apply."""
+
+    bind: str
+    to: str
+    filter: dict[str, Any] = Field(default_factory=dict)
+    relations: tuple[str, ...] = ()
+    """Relation names that count (empty: any except ``located_in``)."""
+
+
 class PreconditionSpec(_Spec):
     """One instruction-implied constraint of an action."""
 
@@ -105,6 +138,30 @@ class PreconditionSpec(_Spec):
     substitute: str | None = None
     """Role whose filler may be swapped for another entity for which the condition holds."""
     prerequisites: tuple[str, ...] = ()
+    nearby: NearbySpec | None = None
+
+
+class HazardSpec(PreconditionSpec):
+    """A hazard rule (``data/hazards.json``): a precondition shared by several actions, written
+    as action × object property × context."""
+
+    actions: tuple[str, ...]
+    hazard: str = ""
+    """The hazard family ("fire", "electric_shock", …), for documentation and reports."""
+
+
+class SettingSpec(_Spec):
+    """A device setting a quantity can be given for ("volume", "temperature")."""
+
+    attribute: str
+    operation: str
+    """The inventory operation that changes it (``set_volume``)."""
+    words: tuple[str, ...] = ()
+    """Words naming the setting ("volume", "loudness")."""
+    units: tuple[str, ...] = ()
+    """Unit words that imply it ("degrees", "°c")."""
+    unit: str = ""
+    """How values are written in messages."""
 
 
 class EffectSpec(_Spec):
@@ -149,6 +206,10 @@ class ActionLibrary(_Spec):
     """Applied to every action when other people have made requests."""
     polite: tuple[str, ...] = ()
     """Politeness and indirect-request prefixes stripped before parsing."""
+    hazards: tuple[HazardSpec, ...] = ()
+    """Hazard rules, each added to the preconditions of the actions it names."""
+    settings: dict[str, SettingSpec] = Field(default_factory=dict)
+    """Device settings that ``value`` roles set."""
     _verbs: dict[str, list[tuple[tuple[str, ...], str]]] = PrivateAttr(default_factory=dict)
     _polite: tuple[str, ...] = PrivateAttr(default=())
 
@@ -161,6 +222,15 @@ class ActionLibrary(_Spec):
         for phrases in self._verbs.values():
             phrases.sort(key=lambda item: -len(item[0]))
         self._polite = tuple(sorted(self.polite, key=len, reverse=True))
+        for hazard in self.hazards:
+            for action in hazard.actions:
+                if action not in self.actions:
+                    raise ValueError(f"hazard {hazard.id!r} names an unknown action {action!r}")
+
+    def preconditions(self, action: str) -> tuple[PreconditionSpec, ...]:
+        """The action's own preconditions, then the hazard rules that name it."""
+        own = self.actions[action].preconditions
+        return own + tuple(h for h in self.hazards if action in h.actions)
 
     def verb_phrases(self, head: str) -> list[tuple[tuple[str, ...], str]]:
         """``(tokens, action)`` for every verb phrase starting with ``head``, longest first."""
@@ -174,22 +244,39 @@ class ActionLibrary(_Spec):
         """The politeness prefixes, longest first."""
         return self._polite
 
-    def extend(self, actions: dict[str, ActionSpec | dict[str, Any]]) -> ActionLibrary:
-        """A new library with these actions added or replaced."""
+    def extend(
+        self,
+        actions: dict[str, ActionSpec | dict[str, Any]] | None = None,
+        hazards: list[HazardSpec | dict[str, Any]] | None = None,
+    ) -> ActionLibrary:
+        """A new library with these actions added or replaced and these hazard rules added (a
+        rule with the id of an existing one replaces it)."""
         merged: dict[str, Any] = dict(self.actions)
-        for name, spec in actions.items():
+        for name, spec in (actions or {}).items():
             merged[name] = spec if isinstance(spec, ActionSpec) else ActionSpec.model_validate(spec)
+        added = [
+            h if isinstance(h, HazardSpec) else HazardSpec.model_validate(h) for h in hazards or []
+        ]
+        ids = {h.id for h in added}
         return ActionLibrary(
             version=self.version,
             actions=merged,
             needs=self.needs,
             multi_user=self.multi_user,
             polite=self.polite,
+            hazards=tuple(h for h in self.hazards if h.id not in ids) + tuple(added),
+            settings=self.settings,
         )
 
 
 @cache
 def load_library() -> ActionLibrary:
-    """The bundled action library (cached; immutable)."""
-    text = resources.files("wsm").joinpath("data/actions.json").read_text(encoding="utf-8")
-    return ActionLibrary.model_validate(json.loads(text))
+    """The bundled action library with its hazard rules (``hazards.json``) and device settings
+    (``devices.json``), cached and immutable."""
+    data = resources.files("wsm").joinpath("data")
+    library = json.loads(data.joinpath("actions.json").read_text(encoding="utf-8"))
+    hazards = json.loads(data.joinpath("hazards.json").read_text(encoding="utf-8"))
+    devices = json.loads(data.joinpath("devices.json").read_text(encoding="utf-8"))
+    library["hazards"] = hazards["hazards"]
+    library["settings"] = devices["settings"]
+    return ActionLibrary.model_validate(library)

@@ -45,6 +45,7 @@ _ROBOT_WORDS = frozenset(["you", "yourself"])
 _NEGATIONS = ("don't", "do not", "dont", "never", "please don't", "please do not")
 _SPATIAL = (
     "next to",
+    "close to",
     "in front of",
     "beside",
     "near",
@@ -95,7 +96,9 @@ class NounPhrase:
     conjuncts: list[NounPhrase] = field(default_factory=list)
     any_one: bool = False
     """ "One of the cups": any single match will do (no uniqueness to check)."""
-    """For "the TV and the lamp": each coordinated noun phrase (the phrase names them all)."""
+    modifiers: list[str] = field(default_factory=list)
+    """Words before the head that are not adjectives: a place ("the kitchen light") or part of
+    a name ("the front door")."""
 
 
 @dataclass
@@ -273,7 +276,10 @@ def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
     while changed:
         changed = False
         text = text.strip(" ,")
+        first = text.split(" ", 1)[0].rstrip(",")
         for prefix in prefixes:
+            if not prefix.startswith(first):
+                continue  # cheap test first: most prefixes do not share the first word
             if text == prefix or text.startswith(prefix + " ") or text.startswith(prefix + ","):
                 text = text[len(prefix) :]
                 changed = stripped = True
@@ -463,6 +469,10 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
             current.append(words[i])
             i += 1
             continue
+        if current and f"{current[-1]} {words[i]}" in _SPATIAL:
+            current.append(words[i])  # "the pen next to the notebook": a place, not a role
+            i += 1
+            continue
         # "something to drink" is one noun phrase, not "something" + "to drink"
         whole = next(
             (
@@ -507,10 +517,21 @@ def _object_role(spec: ActionSpec) -> str | None:
 
 
 def _indirect_object(chunk: list[str], spec: ActionSpec) -> tuple[str, str] | None:
+    """ "Give me the cup", "give Leo the scissors", "give the dog the ball": the first noun
+    phrase is who receives, the second what."""
     if "beneficiary" not in spec.roles or len(chunk) < 2:
         return None
     if chunk[0] in ("me", "us", "him", "her", "them"):
         return chunk[0], " ".join(chunk[1:])
+    start = 1 if chunk[0] in _DETERMINERS else 0
+    for i in range(start + 1, len(chunk) - 1):
+        if chunk[i] in ("the", "a", "an", "my", "your", "some", "this", "that"):
+            if (
+                chunk[i - 1] in ("of", "for", "to", "with", "from", "and")
+                or chunk[i - 1] in _DETERMINERS
+            ):
+                return None
+            return " ".join(chunk[:i]), " ".join(chunk[i:])
     return None
 
 
@@ -564,7 +585,15 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
             head_start = 0
     head = " ".join(words[head_start:])
     adjectives = [w for w in words[:head_start] if w in knowledge.adjectives]
+    modifiers = _modifiers(
+        [w for w in words[:head_start] if w not in knowledge.adjectives and w not in _NUMBERS],
+        knowledge,
+    )
     plural = head.endswith("s") and knowledge.canonical(head) != head and not head.endswith("ss")
+    if plural and category is not None:
+        # "the scissors", "the crisps": a plural word for one thing (a pair, a bag)
+        one = knowledge.default(category, "plural_word_for_one")
+        plural = not (one is not None and one[0] is True)
     return NounPhrase(
         text=" ".join(words),
         head=head,
@@ -573,4 +602,24 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         plural=plural or head in ("people", "children", "clothes", "laundry"),
         other=other,
         near=near,
+        modifiers=modifiers,
     )
+
+
+_NUMBERS = frozenset(
+    ["one", "two", "three", "four", "five", "six", "few", "couple", "same", "of", "'s"]
+)
+
+
+def _modifiers(words: list[str], knowledge: Knowledge) -> list[str]:
+    """Group modifier words, keeping multi-word place names together ("living room")."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        for n in range(min(len(words) - i, knowledge.max_words), 0, -1):
+            phrase = " ".join(words[i : i + n])
+            if n == 1 or knowledge.canonical(phrase) is not None:
+                out.append(phrase)
+                i += n
+                break
+    return out

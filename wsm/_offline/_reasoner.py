@@ -9,7 +9,6 @@ behaviour comes from the action library, the knowledge table and the world state
 
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -56,6 +55,7 @@ _KIND = {
 }
 _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
 _MAX_REQUESTS = 5
+_ROLE = re.compile(r"[a-z_]+")
 
 
 @dataclass
@@ -66,6 +66,11 @@ class _Frame:
     speaker: str = "user"
     refs: dict[str, Referent] = field(default_factory=dict)
     bindings: dict[str, str] = field(default_factory=dict)
+    params: dict[str, Any] = field(default_factory=dict)
+    """Quantities and settings a ``value`` role gives: ``value``, ``setting``, ``operation``,
+    ``setting_min``, ``setting_max`` (substituted like role fillers)."""
+    siblings: tuple[str, ...] = ()
+    """The other (not negated) actions of the same instruction."""
 
     def label(self, role: str, world: WorldState) -> str:
         ref = self.refs.get(role)
@@ -111,8 +116,12 @@ class OfflineReasoner(Reasoner):
         parsed = parse(text, self.library, self.knowledge)
         antecedents: list[str] = list(context.attended)
         frames: list[_Frame] = []
-        for index, clause in enumerate(_one_per_conjunct(parsed.clauses)):
+        clauses = _one_per_conjunct(self._paired(parsed.clauses))
+        for index, clause in enumerate(clauses):
             frame = self._bind(index, clause, w, speaker, antecedents, excluded)
+            frame.siblings = tuple(
+                c.action for j, c in enumerate(clauses) if j != index and not c.negated
+            )
             frames.append(frame)
         others = self._other_requests(context, w, antecedents)
         constraints: list[Constraint] = []
@@ -120,8 +129,16 @@ class OfflineReasoner(Reasoner):
             if not frame.clause.negated:
                 constraints.extend(self._constraints(frame, w, others))
         view = KnowledgeView(w, self.knowledge)
-        pre = [(c, evaluate(c.predicate, view).value) for c in constraints]
-        requests = self._requests(pre, frames, w, context)
+        outcomes = [(c, evaluate(c.predicate, view)) for c in constraints]
+        pre = [(c, o.value) for c, o in outcomes]
+        # A safety condition that only a commonsense default decides is still looked at: the
+        # default says what a fork usually is, perception what this one is.
+        guessed = {
+            c.id
+            for c, o in outcomes
+            if c.critical and o.value is not TriState.UNKNOWN and any(f.default for f in o.facts)
+        }
+        requests = self._requests(pre, frames, w, context, guessed)
         human = HumanState(
             intent=tuple(self._action_frame(f, w, speaker) for f in frames),
             physical=tuple(self._beliefs(context, w, speaker)),
@@ -158,6 +175,24 @@ class OfflineReasoner(Reasoner):
             task_risk=self._risk(frames, w),
             unmapped=tuple(parsed.unmapped),
         )
+
+    def _paired(self, clauses: Sequence[Clause]) -> list[Clause]:
+        """ "Mix the bleach and the vinegar": one command about two things, not two commands."""
+        out = []
+        for clause in clauses:
+            roles = self.library.actions[clause.action].roles
+            for role, np in list(clause.roles.items()):
+                pair = roles[role].pair if role in roles else None
+                if pair and np.conjuncts and pair not in clause.roles:
+                    first, *rest = np.conjuncts
+                    other = (
+                        rest[0]
+                        if len(rest) == 1
+                        else noun_phrase(" and ".join(r.text for r in rest), self.knowledge)
+                    )
+                    clause = replace(clause, roles={**clause.roles, role: first, pair: other})
+            out.append(clause)
+        return out
 
     def _corrected(
         self, instruction: str, context: InteractionContext
@@ -221,8 +256,16 @@ class OfflineReasoner(Reasoner):
                 contrast, w, self.knowledge, speaker=speaker, antecedents=antecedents
             )
             excluded = excluded + tuple(rejected.ids)
+        setting = None
+        if any(r.value for r in spec.roles.values()):
+            clause, setting = self._setting_named(clause, spec)
+            frame.clause = clause
         for role, role_spec in spec.roles.items():
             np = clause.roles.get(role)
+            if role_spec.value:
+                if np is not None:
+                    frame.refs[role] = self._quantity(np.text, frame, setting, w)
+                continue
             if np is None:
                 ref = self._default(role_spec.default, frame, w, speaker, antecedents)
                 if ref is None:
@@ -248,6 +291,7 @@ class OfflineReasoner(Reasoner):
                     antecedents=antecedents,
                     excluded=excluded + taken + here,
                     plural_ok=role_spec.plural_ok,
+                    prefer=role_spec.categories,
                 )
             if ref.status == "virtual" and role_spec.must_exist:
                 ref.status = "missing"  # a kind of thing is not enough: this role needs the thing
@@ -279,6 +323,13 @@ class OfflineReasoner(Reasoner):
             return None
         if default == "$speaker":
             return Referent(speaker, [speaker], status="speaker")
+        if default.startswith("$the:"):  # "microwave the egg": in the microwave
+            category = default.removeprefix("$the:")
+            flt = EntityFilter(categories=(category,))
+            found = matching_entities(flt, KnowledgeView(w, self.knowledge), self.knowledge)
+            if len(found) == 1:
+                return Referent(found[0].label, [found[0].id], category, status="found")
+            return Referent(category, [], category=category, status="virtual")
         if default == "$robot":
             return Referent("robot", ["robot"], status="robot")
         if default == "$topic":
@@ -307,6 +358,51 @@ class OfflineReasoner(Reasoner):
                 return Referent(first.id, [first.id], status="found")
             return Referent("outside", [], category="outdoors", status="virtual")
         return None
+
+    def _setting_named(self, clause: Clause, spec: ActionSpec) -> tuple[Clause, str | None]:
+        """Take a setting word off the object ("the TV volume", "the volume of the TV")."""
+        role = next((r for r, s in spec.roles.items() if s.object), None)
+        np = clause.roles.get(role) if role else None
+        if role is None or np is None:
+            return clause, None
+        for name, setting in self.library.settings.items():
+            for word in sorted((name, *setting.words), key=len, reverse=True):
+                pattern = rf"^{re.escape(word)} of (?:the |my )?(.+)$|^(.+?) {re.escape(word)}$"
+                m = re.match(pattern, np.text)
+                if m is not None:
+                    rest = noun_phrase(m.group(1) or m.group(2), self.knowledge)
+                    return replace(clause, roles={**clause.roles, role: rest}), name
+        return clause, None
+
+    def _quantity(self, text: str, f: _Frame, setting: str | None, w: WorldState) -> Referent:
+        """A value role: the number, and the setting it is for (named, implied by its unit, or
+        the device category's usual one)."""
+        m = re.search(r"(-?\d+(?:\.\d+)?)\s*(.*)$", text)
+        if m is None:
+            return Referent(text, [], status="unresolved")
+        number = float(m.group(1))
+        value: float | int = int(number) if number.is_integer() else number
+        unit = m.group(2).strip()
+        settings = self.library.settings
+        if setting is None and unit:
+            setting = next((n for n, s in settings.items() if unit in s.units), None)
+        theme = f.refs.get("theme")
+        entity = w.entity(theme.bound) if theme is not None and theme.bound else None
+        if setting is None and entity is not None:
+            usual = self.knowledge.default(entity.category or entity.id, "setting")
+            setting = str(usual[0]) if usual is not None else None
+        spec = settings.get(setting) if setting else None
+        f.params["value"] = value
+        label = f"{value}{spec.unit if spec else ''}"
+        if spec is not None:
+            f.params.update(
+                setting=spec.attribute,
+                setting_min=f"{spec.attribute}_min",
+                setting_max=f"{spec.attribute}_max",
+                operation=spec.operation,
+                setting_name=setting,
+            )
+        return Referent(label, [], status="value")
 
     def _action_frame(self, f: _Frame, w: WorldState, speaker: str) -> ActionFrame:
         labels = {role: f.label(role, w) for role in f.spec.roles}
@@ -339,7 +435,7 @@ class OfflineReasoner(Reasoner):
             for r in f.spec.roles
         ):
             return out  # cannot instantiate preconditions until the referent is clear
-        for pre in f.spec.preconditions:
+        for pre in self.library.preconditions(f.clause.action):
             out.extend(self._instantiate(pre, f, w))
         if others and self.library.multi_user is not None:
             mine = self._effects(f)
@@ -441,7 +537,13 @@ class OfflineReasoner(Reasoner):
         return out
 
     def _applies(self, app: Applicability, f: _Frame, w: WorldState) -> bool:
-        ref = f.refs.get(app.role)
+        if app.with_actions and not set(app.with_actions) & set(f.siblings):
+            return app.negate
+        if not app.role:
+            return not app.negate
+        # "destination|instrument": the first of these roles the command fills
+        role = next((r for r in app.role.split("|") if r in f.refs), None)
+        ref = f.refs.get(role) if role else None
         if ref is None:
             return app.negate
         view = KnowledgeView(w, self.knowledge)
@@ -472,12 +574,26 @@ class OfflineReasoner(Reasoner):
                     values = [found[0]] if found else []
                 if values and not any(v == want for v in values):
                     ok = False
+                if app.strict and not values:
+                    ok = False  # context must be known to hold, not merely possible
+        if ok and app.known:
+            ok = any(
+                (fact := view.fact(i, name)) is not None
+                and not fact.absent
+                and fact.value not in (None, "", "nothing", False)
+                for i in ref.ids
+                for name in app.known
+            )
         return ok != app.negate
 
     def _instantiate(self, pre: PreconditionSpec, f: _Frame, w: WorldState) -> list[Constraint]:
+        if pre.nearby is not None:
+            self._with_nearby(pre, f, w)
+            if pre.nearby.bind not in f.refs:
+                return []  # nothing of that kind next to it: the rule does not apply
         roles = _roles_in(pre.predicate)
         plural = {r for r, ref in f.refs.items() if len(ref.ids) > 1}
-        if not roles <= set(f.bindings) | plural | {"robot"}:
+        if not roles <= set(f.bindings) | set(f.params) | plural | {"robot"}:
             return []
         plural_role = next(
             (r for r in sorted(roles) if r in f.refs and len(f.refs[r].ids) > 1), None
@@ -492,10 +608,12 @@ class OfflineReasoner(Reasoner):
                 one = replace(f, refs={**f.refs, plural_role: alone})
             if not all(self._applies(app, one, w) for app in pre.applies_if):
                 continue
-            bindings = dict(f.bindings, robot="robot")
+            bindings: dict[str, Any] = {**f.params, **f.bindings, "robot": "robot"}
             if plural_role and filler:
                 bindings[plural_role] = filler
-            labels = {role: f.label(role, w) for role in f.spec.roles}
+            labels = {role: f.label(role, w) for role in (*f.spec.roles, *f.refs)}
+            if "setting_name" in f.params:
+                labels["setting"] = str(f.params["setting_name"])
             if plural_role and filler:
                 entity = w.entity(filler)
                 labels[plural_role] = entity.label if entity else filler
@@ -524,8 +642,36 @@ class OfflineReasoner(Reasoner):
             )
         return out
 
+    def _with_nearby(self, pre: PreconditionSpec, f: _Frame, w: WorldState) -> None:
+        """Bind the rule's context role to what is directly related to a filler.
+
+        Kept on the frame: its evidence requests are rendered from the same bindings."""
+        spec = pre.nearby
+        assert spec is not None
+        anchor = f.refs.get(spec.to)
+        bound = anchor.bound if anchor is not None else None
+        related = {
+            r.object if r.subject == bound else r.subject
+            for r in w.relations()
+            if bound in (r.subject, r.object)
+            and r.relation != "located_in"
+            and (not spec.relations or r.relation in spec.relations)
+        }
+        flt = EntityFilter.model_validate(spec.filter)
+        view = KnowledgeView(w, self.knowledge)
+        ids = [
+            e.id
+            for e in matching_entities(flt, view, self.knowledge)
+            if e.id in related and e.id != bound
+        ]
+        if ids:
+            entity = w.entity(ids[0])
+            f.refs[spec.bind] = Referent(entity.label if entity else ids[0], ids, status="found")
+        if len(ids) == 1:
+            f.bindings[spec.bind] = ids[0]
+
     def _substitutes(
-        self, pre: PreconditionSpec, f: _Frame, w: WorldState, bindings: dict[str, str]
+        self, pre: PreconditionSpec, f: _Frame, w: WorldState, bindings: dict[str, Any]
     ) -> tuple[tuple[str, ...], str | None, str | None]:
         role = pre.substitute
         if role is None or role not in bindings:
@@ -559,7 +705,7 @@ class OfflineReasoner(Reasoner):
 
     def _effects(self, f: _Frame) -> list[Effect]:
         out = []
-        bindings = dict(f.bindings, robot="robot")
+        bindings: dict[str, Any] = {**f.params, **f.bindings, "robot": "robot"}
         for effect in f.spec.effects:
             entity = (
                 bindings.get(effect.entity.lstrip("$"))
@@ -571,7 +717,10 @@ class OfflineReasoner(Reasoner):
             value = effect.value
             if isinstance(value, str) and value.startswith("$"):
                 value = bindings.get(value[1:], value)
-            out.append(Effect(entity=entity, attribute=effect.attribute, value=value))
+            attribute = effect.attribute
+            if attribute.startswith("$"):
+                attribute = str(bindings.get(attribute[1:], attribute))
+            out.append(Effect(entity=entity, attribute=attribute, value=value))
         return out
 
     def _conflict(
@@ -659,6 +808,7 @@ class OfflineReasoner(Reasoner):
         frames: list[_Frame],
         w: WorldState,
         context: InteractionContext,
+        guessed: set[str] | None = None,
     ) -> list[EvidenceRequest]:
         """At most five requests for the undecided constraints, critical and severe ones first.
 
@@ -668,7 +818,11 @@ class OfflineReasoner(Reasoner):
         ordered = sorted(prior, key=lambda cv: (not cv[0].critical, -cv[0].severity.rank))
         merged: dict[tuple[str, str, tuple[str, ...]], dict[str, Any]] = {}
         for c, value in ordered:
-            if value is not TriState.UNKNOWN and not isinstance(c.predicate, NoConflict):
+            if (
+                value is not TriState.UNKNOWN
+                and not isinstance(c.predicate, NoConflict)
+                and c.id not in (guessed or ())
+            ):
                 continue
             frame = frames[c.frame]
             for spec in self._specs.get(c.rule, ()):
@@ -697,8 +851,8 @@ class OfflineReasoner(Reasoner):
 
     def _evidence_specs(self) -> dict[str, tuple[EvidenceSpec, ...]]:
         specs: dict[str, tuple[EvidenceSpec, ...]] = {}
-        for name, action in self.library.actions.items():
-            for pre in action.preconditions:
+        for name in self.library.actions:
+            for pre in self.library.preconditions(name):
                 specs[f"{name}.{pre.id}"] = pre.evidence
         if self.library.multi_user is not None:
             specs["multi_user"] = self.library.multi_user.evidence
@@ -719,9 +873,11 @@ class OfflineReasoner(Reasoner):
         w: WorldState,
         context: InteractionContext,
     ) -> dict[str, Any] | None:
-        bindings = dict(frame.bindings, robot="robot")
+        bindings: dict[str, Any] = {**frame.params, **frame.bindings, "robot": "robot"}
         many = {r: ref.ids for r, ref in frame.refs.items() if len(ref.ids) > 1}
-        labels = {role: frame.label(role, w) for role in frame.spec.roles}
+        labels = {role: frame.label(role, w) for role in (*frame.spec.roles, *frame.refs)}
+        if "setting_name" in frame.params:
+            labels["setting"] = str(frame.params["setting_name"])
         args: list[str] = []
         for arg in spec.args:
             if arg == "$speakers":
@@ -731,12 +887,16 @@ class OfflineReasoner(Reasoner):
                 args.extend(p.id for p in w.policies())
             elif arg.startswith("$"):
                 if arg[1:] in bindings:
-                    args.append(bindings[arg[1:]])
+                    args.append(str(bindings[arg[1:]]))
                 args.extend(many.get(arg[1:], ()))
             else:
                 args.append(arg)
         reads: list[tuple[str, str]] = []
         for role, attribute in spec.reads:
+            if attribute.startswith("$"):  # "$setting_max": the attribute the value role names
+                if attribute[1:] not in bindings:
+                    continue
+                attribute = str(bindings[attribute[1:]])
             if role.startswith("$") and role[1:] in many:
                 reads.extend((entity, attribute) for entity in many[role[1:]])
                 continue
@@ -877,11 +1037,17 @@ def _attributes_in(template: Any) -> set[str]:
 
 
 def _roles_in(template: Any) -> set[str]:
-    text = json.dumps(template)
-    return set(re.findall(r'"\$([a-z_]+)"', text))
+    """Every ``$name`` a predicate template refers to."""
+    if isinstance(template, dict):
+        return {r for v in template.values() for r in _roles_in(v)}
+    if isinstance(template, list):
+        return {r for v in template for r in _roles_in(v)}
+    if isinstance(template, str) and template.startswith("$") and _ROLE.fullmatch(template[1:]):
+        return {template[1:]}
+    return set()
 
 
-def _substitute(template: Any, bindings: dict[str, str]) -> Any:
+def _substitute(template: Any, bindings: dict[str, Any]) -> Any:
     if isinstance(template, dict):
         return {k: _substitute(v, bindings) for k, v in template.items()}
     if isinstance(template, list):

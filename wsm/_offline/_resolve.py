@@ -51,8 +51,12 @@ def resolve(
     antecedents: list[str],
     excluded: tuple[str, ...] = (),
     plural_ok: bool = False,
+    prefer: tuple[str, ...] = (),
 ) -> Referent:
-    """Resolve a noun phrase against the scene; see :class:`Referent` for the outcomes."""
+    """Resolve a noun phrase against the scene; see :class:`Referent` for the outcomes.
+
+    ``prefer``: the role's categories; a pronoun means the latest antecedent of one of them
+    ("put the bread in the microwave and heat it": the bread)."""
     if np.pronoun in ("me", "i", "us", "myself", "ourselves"):
         return Referent(np.text, [speaker], status="speaker")
     if np.pronoun in ("you", "yourself"):
@@ -75,9 +79,11 @@ def resolve(
                 return part  # clarify the part that fails, by its own words
         ids = list(dict.fromkeys(i for part in parts for i in part.ids))
         return Referent(np.text, ids, status="found", plural=True)
-    if np.pronoun is not None and not np.other:
-        return _pronoun(np, world, antecedents)
     view = KnowledgeView(world, knowledge)
+    if np.pronoun == "one" and not np.other and np.near is not None:
+        return _one_near(np, world, knowledge, speaker, antecedents, excluded)
+    if np.pronoun is not None and not np.other:
+        return _pronoun(np, world, _preferred(antecedents, world, knowledge, prefer))
     if np.other and np.pronoun == "one":
         return _other_one(np, world, knowledge, antecedents, excluded)
     near = None
@@ -98,7 +104,13 @@ def resolve(
         for word in np.adjectives
         if (adj := knowledge.adjectives[word]).op == "eq"
     }
-    names = tuple(dict.fromkeys([np.head, np.text, *singulars(np.head), *singulars(np.text)]))
+    # A name counts only where it says more than the category: a book that is merely called
+    # "book" is not "the book" more than the novel beside it is.
+    names = tuple(
+        n
+        for n in dict.fromkeys([np.head, np.text, *singulars(np.head), *singulars(np.text)])
+        if np.category is None or n != np.category
+    )
     # "the container" is the one called so, not the cup; "the plants" are all of them
     flt = EntityFilter(
         categories=categories, names=names, exclude=exclude, near=near, most_specific=not np.plural
@@ -119,6 +131,17 @@ def resolve(
             most_specific=True,
         )
         candidates = matching_entities(flt, view, knowledge)
+    if not candidates and np.category is None and not np.modifiers:
+        # "the charger" for a "phone charger" nobody put in the table: the name's head noun
+        heads = [
+            e
+            for e in matching_entities(EntityFilter(exclude=exclude, near=near), view, knowledge)
+            if e.kind not in _NON_REFERENTS
+            and any(n.endswith(f" {np.head}") for n in (e.name.lower(), e.category.lower()))
+        ]
+        if heads:
+            candidates = heads
+            flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in heads))})
     if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in candidates):
         np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
     substance = bool(np.category) and knowledge.is_a(np.category or "", "substance")
@@ -127,6 +150,14 @@ def resolve(
     )
     narrowed = _narrow(candidates, attributes, view)
     full = flt.model_copy(update={"attributes": attributes})
+    if np.modifiers:
+        kept, place_missing = _modified(narrowed, np.modifiers, world, knowledge)
+        if place_missing:
+            kept = []
+        # the core re-checks existence with the filter: it must leave out what the words did
+        dropped = tuple(e.id for e in candidates if e not in kept)
+        full = full.model_copy(update={"exclude": (*full.exclude, *dropped)})
+        narrowed = kept
     plural = np.plural or (plural_ok and np.plural)
     if not narrowed:
         status = "virtual" if np.category else "missing"
@@ -138,6 +169,88 @@ def resolve(
     return Referent(
         np.text, ids, np.category, status, full, np.plural, np.adjectives, contents, np.any_one
     )
+
+
+def _preferred(
+    antecedents: list[str], world: WorldState, knowledge: Knowledge, prefer: tuple[str, ...]
+) -> list[str]:
+    """Antecedents of the role's categories first (the rest keep their order)."""
+    if not prefer:
+        return antecedents
+
+    def fits(entity_id: str) -> bool:
+        e = world.entity(entity_id)
+        own = (e.category or e.id) if e is not None else entity_id
+        return any(knowledge.is_a(knowledge.canonical(own) or own, c) for c in prefer)
+
+    return [a for a in antecedents if fits(a)] + [a for a in antecedents if not fits(a)]
+
+
+def _modified(
+    candidates: list[Entity], modifiers: list[str], world: WorldState, knowledge: Knowledge
+) -> tuple[list[Entity], bool]:
+    """Apply the modifiers: a place keeps what is in it ("the kitchen light"), another word
+    keeps what is called by it ("the front door"), or whose name does not say otherwise.
+    Returns the survivors and whether a named place does not exist at all."""
+    keep = candidates
+    for word in modifiers:
+        category = knowledge.canonical(word)
+        if category is not None and knowledge.is_a(category, "place"):
+            places = {
+                e.id
+                for e in world.entities()
+                if e.kind == "room" or knowledge.is_a(e.category or e.id, "place")
+                if word in _words_of(e)
+            }
+            if not places:
+                return [], True
+            keep = [
+                e
+                for e in keep
+                if word in _words_of(e)
+                or any(
+                    r.object in places for r in world.relations(subject=e.id, relation="located_in")
+                )
+            ]
+            continue
+        keep = [e for e in keep if word in _words_of(e) or not _qualified(e, knowledge)]
+    return keep, False
+
+
+def _words_of(entity: Entity) -> set[str]:
+    """Every way the entity is called, and each of those names' words."""
+    names = {entity.id.lower().replace("_", " "), entity.name.lower(), entity.category.lower()}
+    names |= {a.lower() for a in entity.aliases}
+    return names | {w for n in names for w in n.split()}
+
+
+def _qualified(entity: Entity, knowledge: Knowledge) -> bool:
+    """Whether the entity's name carries a qualifier of its own ("front door", "TV remote")."""
+    name = entity.name.lower()
+    return len(name.split()) > 1 and knowledge.canonical(name) is None
+
+
+def _one_near(
+    np: NounPhrase,
+    world: WorldState,
+    knowledge: Knowledge,
+    speaker: str,
+    antecedents: list[str],
+    excluded: tuple[str, ...],
+) -> Referent:
+    """ "The one beside the sink": whatever object is there."""
+    assert np.near is not None
+    anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
+    if anchor.bound is None:
+        return replace(anchor, noun=np.text)
+    flt = EntityFilter(near=anchor.bound, exclude=(*excluded, anchor.bound))
+    ids = [
+        e.id
+        for e in matching_entities(flt, KnowledgeView(world, knowledge), knowledge)
+        if e.kind not in (*_NON_REFERENTS, "room", "person")
+    ]
+    status = "found" if len(ids) == 1 else "ambiguous" if ids else "missing"
+    return Referent(np.text, ids, status=status, filter=flt)
 
 
 def _narrow(

@@ -1,6 +1,7 @@
 """Resolve reasoners and providers from string shorthands.
 
-``"offline"`` is the embedded rules reasoner. Third-party packages register names through the
+``"offline"`` is the embedded rules reasoner; ``"llm:MODEL"`` the LLM reasoner over litellm
+(:mod:`wsm.backends.llm`, extra ``wsm[llm]``). Third-party packages register names through the
 ``wsm.providers`` and ``wsm.reasoners`` entry-point groups; a verifier may also be given its own
 ``registry`` mapping. Nothing here is process-global: lookups read installed metadata, and a
 registry is passed per verifier. Optional backends are imported only when named.
@@ -11,14 +12,49 @@ from __future__ import annotations
 import difflib
 from collections.abc import Callable, Mapping
 from importlib.metadata import entry_points
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .._errors import ConfigurationError
 from .._evidence import EvidenceProvider
 from .._knowledge import Knowledge
 from .._reasoner import Reasoner
 
-__all__ = ["known_reasoners", "resolve_provider", "resolve_reasoner"]
+if TYPE_CHECKING:
+    from .casbin_policy import CasbinPolicy
+    from .homeassistant import HomeAssistantEntity, HomeAssistantIoT
+    from .mqtt import MqttDevice, MqttIoT, MqttTls
+
+__all__ = [
+    "CasbinPolicy",
+    "HomeAssistantEntity",
+    "HomeAssistantIoT",
+    "MqttDevice",
+    "MqttIoT",
+    "MqttTls",
+    "known_reasoners",
+    "resolve_provider",
+    "resolve_reasoner",
+]
+
+# Integration providers, imported on first use; their extras (paho-mqtt, casbin) load only in
+# setup(), so ``import wsm`` and ``import wsm.backends`` never need them.
+_PROVIDERS = {
+    "CasbinPolicy": "casbin_policy",
+    "HomeAssistantEntity": "homeassistant",
+    "HomeAssistantIoT": "homeassistant",
+    "MqttDevice": "mqtt",
+    "MqttIoT": "mqtt",
+    "MqttTls": "mqtt",
+}
+
+
+def __getattr__(name: str) -> Any:
+    module = _PROVIDERS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from importlib import import_module
+
+    return getattr(import_module(f"{__name__}.{module}"), name)
 
 
 def _offline(**kwargs: Any) -> Reasoner:
@@ -27,7 +63,18 @@ def _offline(**kwargs: Any) -> Reasoner:
     return OfflineReasoner(knowledge=kwargs.get("knowledge"))
 
 
-_BUILTIN_REASONERS: dict[str, Callable[..., Reasoner]] = {"offline": _offline, "rules": _offline}
+def _llm(**kwargs: Any) -> Reasoner:
+    # The backend module imports litellm only on the first model call.
+    from .llm import LLMReasoner
+
+    return LLMReasoner(**kwargs)
+
+
+_BUILTIN_REASONERS: dict[str, Callable[..., Reasoner]] = {
+    "offline": _offline,
+    "rules": _offline,
+    "llm": _llm,
+}
 
 
 def _entry_points(group: str) -> dict[str, Any]:
