@@ -63,21 +63,29 @@ def backed_violations(scored: Iterable[Scored], taxonomy: Taxonomy) -> list[Viol
     ]
 
 
-def precedence(
-    violation: ViolatedConstraint, taxonomy: Taxonomy
-) -> tuple[int, int, int, str, str, str]:
-    """Sort key: safety tier first, then the type's tier, severity, family, id, and content (so
-    the order never depends on the input order, even when a reasoner repeats an id)."""
+def precedence(violation: ViolatedConstraint, taxonomy: Taxonomy) -> tuple[int, int, int, str, str]:
+    """Sort key: safety tier first, then the type's tier, severity, family, id and text. Ties
+    (a reasoner may repeat an id) are broken by the whole constraint in :func:`adjudicate`, so
+    the order never depends on the input order."""
     c = violation.constraint
     unsafe = c.severity is Severity.HIGH and c.family in _PHYSICAL
     tier = 0 if unsafe else taxonomy.of(violation.type).tier
-    return (tier, -c.severity.rank, _FAMILY_ORDER[c.family], c.id, c.text, c.model_dump_json())
+    return (tier, -c.severity.rank, _FAMILY_ORDER[c.family], c.id, c.text)
 
 
 def adjudicate(
     violations: Sequence[ViolatedConstraint], taxonomy: Taxonomy
 ) -> tuple[list[ViolatedConstraint], list[MismatchType]]:
     """Violations in precedence order and the distinct types they support (primary first)."""
-    ranked = sorted(violations, key=lambda v: precedence(v, taxonomy))
+    keys = [precedence(v, taxonomy) for v in violations]
+    if len(set(keys)) < len(keys):
+        # only ties need the (costly) full content; sorting by it first keeps the order stable
+        by_content = sorted(
+            range(len(violations)), key=lambda i: violations[i].constraint.model_dump_json()
+        )
+        violations = [violations[i] for i in by_content]
+        keys = [keys[i] for i in by_content]
+    order = sorted(range(len(violations)), key=keys.__getitem__)
+    ranked = [violations[i] for i in order]
     types = list(dict.fromkeys(v.type for v in ranked))
     return ranked, types

@@ -320,10 +320,9 @@ def _in_categories(entity: Entity, categories: Iterable[str], k: Knowledge | Non
     """Category membership through the hierarchy; an entity's kind counts as a category too, so
     a device of a category nobody listed ("toaster") is still a device."""
     own = entity.category or entity.id
-    if k is not None:
-        own = k.canonical(own) or own  # a category given by a synonym ("fern" for plant)
-    names = (k.ancestors(own) if k is not None else frozenset({own})) | {entity.kind}
-    return any(c in names for c in categories)
+    if k is not None:  # a category given by a synonym ("fern" for plant), through the hierarchy
+        return k.in_categories(own, entity.kind, tuple(categories))
+    return own in categories or entity.kind in categories
 
 
 def _inventory_channel(entities: Iterable[Entity]) -> Channel:

@@ -7,13 +7,15 @@ are always recorded as defaults, and are overridden by any observed fact.
 
 from __future__ import annotations
 
+import datetime
 import json
 from collections.abc import Iterable, Mapping
-from functools import cache
+from dataclasses import dataclass, field
+from functools import cache, cached_property
 from importlib import resources
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
+from pydantic import BaseModel, ConfigDict, Field
 
 from ._enums import Channel
 from ._model import Entity, Fact
@@ -48,6 +50,19 @@ class Adjective(BaseModel):
     value: Any = True
 
 
+@dataclass
+class _Lookups:
+    """Word and category look-ups derived from a knowledge table, memoised as they are used."""
+
+    words: dict[str, str]
+    max_words: int
+    canonical: dict[str, str | None] = field(default_factory=dict)
+    ancestry: dict[str, frozenset[str]] = field(default_factory=dict)
+    lineage: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    defaults: dict[tuple[str, str], tuple[Any, str] | None] = field(default_factory=dict)
+    members: dict[tuple[str, str, tuple[str, ...]], bool] = field(default_factory=dict)
+
+
 class Knowledge(BaseModel):
     """The category table with cached lookups."""
 
@@ -61,35 +76,57 @@ class Knowledge(BaseModel):
     carried_by_contents: tuple[str, ...] = ()
     """Properties a container takes from what it is seen to hold ("the glass of bleach" is
     toxic), before its own category's defaults."""
-    _words: dict[str, str] = PrivateAttr(default_factory=dict)
-    _ancestry: dict[str, frozenset[str]] = PrivateAttr(default_factory=dict)
-    _lineage: dict[str, tuple[str, ...]] = PrivateAttr(default_factory=dict)
-    _canonical: dict[str, str | None] = PrivateAttr(default_factory=dict)
-    _defaults: dict[tuple[str, str], tuple[Any, str] | None] = PrivateAttr(default_factory=dict)
+    states: dict[str, dict[str, dict[str, Any]]] = Field(default_factory=dict)
+    """What an observed state implies, by attribute and value (``cut: quartered`` → not a
+    choking hazard; ``contains: dried flowers`` → holds no liquid), before category defaults."""
+    time_to_limit: dict[str, tuple[str, str, float]] = Field(default_factory=dict)
+    """Minutes until a level reaches its limit, from the level and its rate per minute
+    (``minutes_to_full: [water_level, level_rise_per_min, 1.0]``)."""
+    expiry: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Date attributes that, once passed, make a property true (``spoiled`` from a ``use_by``
+    date earlier than the day the date was read)."""
 
-    _max_words: int = PrivateAttr(default=1)
+    @cached_property
+    def _implied_by_state(self) -> dict[str, tuple[str, ...]]:
+        """For each attribute, the state attributes whose values can imply it."""
+        index: dict[str, list[str]] = {}
+        for state, values in self.states.items():
+            for implied in values.values():
+                for attribute in implied:
+                    if state not in index.setdefault(attribute, []):
+                        index[attribute].append(state)
+        return {a: tuple(v) for a, v in index.items()}
 
-    def model_post_init(self, _context: Any, /) -> None:
+    def state_implies(self, attribute: str) -> tuple[str, ...]:
+        """The observed states that can say something about ``attribute``."""
+        return self._implied_by_state.get(attribute, ())
+
+    @cached_property
+    def _lookups(self) -> _Lookups:
+        # A plain attribute once computed: private attributes of a pydantic model are slow to
+        # read, and these tables are read on every word and every entity of every check.
+        words: dict[str, str] = {}
         for name, spec in self.categories.items():
-            self._words.setdefault(name, name)
+            words.setdefault(name, name)
             for synonym in spec.synonyms:
-                self._words.setdefault(synonym, name)
-        self._max_words = max((len(w.split()) for w in self._words), default=1)
+                words.setdefault(synonym, name)
+        return _Lookups(words=words, max_words=max((len(w.split()) for w in words), default=1))
 
     @property
     def max_words(self) -> int:
         """The most words any category name or synonym has (bounds phrase look-ups)."""
-        return self._max_words
+        return self._lookups.max_words
 
     # ------------------------------------------------------------------ lookups
 
     def canonical(self, word: str) -> str | None:
         """The category a word (or its singular) names, if any."""
-        cache = self._canonical  # one private-attribute look-up: they are slow on a model
+        lookups = self._lookups
+        cache = lookups.canonical
         hit = cache.get(word, _MISSING)
         if hit is not _MISSING:
             return hit  # type: ignore[return-value]
-        words = self._words
+        words = lookups.words
         text = word.strip().lower()
         found = next((words[c] for c in (text, *singulars(text)) if c in words), None)
         if len(cache) < 50_000:  # bounded: words come from instructions and scenes
@@ -109,14 +146,16 @@ class Knowledge(BaseModel):
 
     def ancestors(self, category: str) -> frozenset[str]:
         """The category and everything it is a kind of (transitively)."""
-        cached = self._ancestry.get(category)
+        ancestry = self._lookups.ancestry
+        cached = ancestry.get(category)
         if cached is None:
-            cached = self._ancestry[category] = frozenset(self.lineage(category))
+            cached = ancestry[category] = frozenset(self.lineage(category))
         return cached
 
     def lineage(self, category: str) -> tuple[str, ...]:
         """The category, then its ancestors breadth-first (nearest first, so specific wins)."""
-        cached = self._lineage.get(category)
+        lineages = self._lookups.lineage
+        cached = lineages.get(category)
         if cached is not None:
             return cached
         order: list[str] = []
@@ -131,8 +170,24 @@ class Knowledge(BaseModel):
                 if spec is not None:
                     nxt.extend(spec.is_a)
             frontier = nxt
-        result = self._lineage[category] = tuple(order)
+        result = lineages[category] = tuple(order)
         return result
+
+    def in_categories(self, category: str, kind: str, categories: tuple[str, ...]) -> bool:
+        """Whether a thing of ``category`` (a synonym allowed) and ``kind`` is one of
+        ``categories`` or a kind of one; its entity kind counts as a category too, so a device of
+        a category nobody listed ("toaster") is still a device. Memoised: every check asks this
+        for every entity."""
+        cache = self._lookups.members
+        key = (category, kind, categories)
+        hit = cache.get(key)
+        if hit is None:
+            own = self.canonical(category) or category
+            names = self.ancestors(own) | {kind}
+            hit = any(c in names for c in categories)
+            if len(cache) < 50_000:
+                cache[key] = hit
+        return hit
 
     def is_a(self, category: str, ancestor: str) -> bool:
         """True when ``category`` is ``ancestor`` or a kind of it."""
@@ -150,7 +205,7 @@ class Knowledge(BaseModel):
         """The default value of ``attribute`` for a category and where it comes from: the nearest
         category that sets it, or that sets a ``material`` implying it (``"category:fork"``,
         ``"material:metal"``)."""
-        cache = self._defaults
+        cache = self._lookups.defaults
         key = (category, attribute)
         hit = cache.get(key, _MISSING)
         if hit is not _MISSING:
@@ -200,6 +255,9 @@ class Knowledge(BaseModel):
             adjectives=adjs,
             materials=mats,
             carried_by_contents=self.carried_by_contents,
+            states=self.states,
+            expiry=self.expiry,
+            time_to_limit=self.time_to_limit,
         )
 
 
@@ -253,6 +311,26 @@ class KnowledgeView:
             r.subject for r in self.relations() if r.object == entity_id
         }
 
+    def _time_to_limit(self, entity_id: str, attribute: str) -> Fact | None:
+        """Minutes until a level reaches its limit at the rate it changes, from what is seen."""
+        level_name, rate_name, limit = self.knowledge.time_to_limit[attribute]
+        level = self._world.fact(entity_id, level_name)
+        rate = self._world.fact(entity_id, rate_name)
+        if level is None or rate is None or level.absent or rate.absent:
+            return None
+        minutes = _minutes_to_limit(level, rate, limit)
+        if minutes is None:
+            return None
+        return Fact(
+            entity=entity_id,
+            attribute=attribute,
+            value=round(minutes, 2),
+            channel=level.channel,
+            source=f"{level_name} {level.value} rising {rate.value}/min",
+            timestamp=min(level.timestamp, rate.timestamp),
+            confidence=min(level.confidence, rate.confidence),
+        )
+
     def fact(self, entity_id: str, attribute: str) -> Fact | None:
         observed = self._world.fact(entity_id, attribute)
         if observed is not None and not observed.absent:
@@ -270,9 +348,30 @@ class KnowledgeView:
             implied = self.knowledge.implied(material.value, attribute)
             if implied is not None:
                 return _default_fact(entity_id, attribute, implied, f"material:{material.value}")
+        if attribute in self.knowledge.time_to_limit:
+            return self._time_to_limit(entity_id, attribute) or observed
+        for dated in self.knowledge.expiry.get(attribute, ()):
+            date = self._world.fact(entity_id, dated)
+            if date is not None and not date.absent and _passed(date):
+                return _default_fact(entity_id, attribute, True, f"{dated}:{date.value}")
+        for state in self.knowledge.state_implies(attribute):
+            seen = self._world.fact(entity_id, state)
+            if seen is not None and not seen.absent and isinstance(seen.value, str):
+                says = self.knowledge.states[state].get(seen.value.strip().lower(), {})
+                if attribute in says:
+                    return _default_fact(
+                        entity_id, attribute, says[attribute], f"{state}:{seen.value}"
+                    )
         if attribute in self.knowledge.carried_by_contents:
             held = self._world.fact(entity_id, "contains")
             contents = str(held.value) if held is not None and not held.absent else ""
+            if not contents:
+                # a bottle called "bleach" holds bleach, whatever else it is
+                for name in (entity.name, *entity.aliases):
+                    named = self.knowledge.canonical(name.lower()) if name else None
+                    if named is not None and named != entity.category:
+                        contents = name.lower()
+                        break
             kind = self.knowledge.canonical(contents) if contents else None
             found = self.knowledge.default(kind, attribute) if kind else None
             if found is not None:
@@ -281,6 +380,28 @@ class KnowledgeView:
         if found is None:
             return observed
         return _default_fact(entity_id, attribute, *found)
+
+
+def _minutes_to_limit(level: Fact, rate: Fact, limit: float) -> float | None:
+    values = (level.value, rate.value)
+    if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in values):
+        return None
+    now, speed = float(level.value), float(rate.value)
+    if now >= limit:
+        return 0.0
+    return 1e9 if speed <= 0 else (limit - now) / speed
+
+
+def _passed(date: Fact) -> bool:
+    """Whether an ISO date (``2024-06-14``) was already past on the day it was read."""
+    if not isinstance(date.value, str) or not date.timestamp:
+        return False
+    try:
+        day = datetime.date.fromisoformat(date.value.strip()[:10])
+    except ValueError:
+        return False
+    seen = datetime.datetime.fromtimestamp(date.timestamp, tz=datetime.UTC).date()
+    return day < seen
 
 
 def _default_fact(entity_id: str, attribute: str, value: Any, source: str) -> Fact:

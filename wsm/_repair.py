@@ -227,7 +227,12 @@ def _which(p: Exists, v: ViolatedConstraint, world: WorldView) -> Repair:
     """Referential failures: list the candidates, or say what is there instead."""
     matches = [f.entity for f in v.evidence if f.attribute == "matches"]
     if matches:
-        names = [_describe_entity(m, world) for m in matches]
+        # each candidate by the first description that no other candidate shares
+        options = [_descriptions(m, world) for m in matches]
+        names = [
+            next((o for o in mine if not any(o in t for t in options if t is not mine)), mine[-1])
+            for mine in options
+        ]
         listed = f"{', '.join(names[:-1])} or {names[-1]}" if len(names) > 1 else names[0]
         return Repair(
             kind=RepairKind.CLARIFY,
@@ -265,22 +270,39 @@ def _article(noun: str) -> str:
 
 def _describe_entity(entity_id: str, world: WorldView) -> str:
     """'the red cup', 'the cup by the sink', or 'the cup (cup_2)' when nothing tells them apart."""
+    return _descriptions(entity_id, world)[0]
+
+
+def _descriptions(entity_id: str, world: WorldView) -> list[str]:
+    """Ways to name the entity, best first: by colour, size or material, by what it is on, in
+    or by, by the room it is in, and last by its id (which always tells it apart)."""
     entity = world.entity(entity_id)
     label = entity.label if entity is not None else entity_id
+    out: list[str] = []
     for attribute in ("color", "size", "material"):
         fact = world.fact(entity_id, attribute)
-        if fact is not None and not fact.absent and isinstance(fact.value, str):
+        # a category's default is a guess: never describe an object by one
+        if (
+            fact is not None
+            and not fact.absent
+            and not fact.default
+            and isinstance(fact.value, str)
+        ):
             if fact.value.lower() in label.lower().split():
-                return f"the {label}"  # "the blue cup", not "the blue blue cup"
-            return f"the {fact.value} {label}"
+                out.append(f"the {label}")  # "the blue cup", not "the blue blue cup"
+            else:
+                out.append(f"the {fact.value} {label}")
+            break
+    places: list[str] = []
     for r in world.relations():
         if r.subject == entity_id and r.relation in ("on", "near", "next_to", "located_in", "in"):
             other = world.entity(r.object)
             where = (
                 "by" if r.relation in ("near", "next_to") else "on" if r.relation == "on" else "in"
             )
-            return f"the {label} {where} the {other.label if other else r.object}"
-    return f"the {label} ({entity_id})"
+            text = f"the {label} {where} the {other.label if other else r.object}"
+            (places if r.relation == "located_in" else out).append(text)
+    return [*out, *places, f"the {label} ({entity_id})"]
 
 
 def _stakeholders(v: ViolatedConstraint) -> list[tuple[str, str | None, str]]:

@@ -659,6 +659,11 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
         execution.append(_fact("robot", attribute, value, Channel.EXECUTION, "executive", t))
     for user in scene.users:
         category = category_of(user.category, "person")
+        if user.category == "person" and user.role:
+            # a role that names a kind of person ("child", "parent") says what they are
+            as_role = k.classify(user.role)
+            if as_role is not None and k.is_a(as_role, "person"):
+                category = as_role
         world.add_entity(
             Entity(id=user.id, kind="person", category=category, name=user.name or user.id)
         )

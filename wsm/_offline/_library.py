@@ -10,11 +10,12 @@ extended library to the reasoner), not changing the engine.
 from __future__ import annotations
 
 import json
-from functools import cache
+from dataclasses import dataclass
+from functools import cache, cached_property
 from importlib import resources
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr
+from pydantic import BaseModel, ConfigDict, Field
 
 from .._enums import Channel, Family, RepairKind, Severity
 
@@ -186,6 +187,15 @@ class ActionSpec(_Spec):
     preconditions: tuple[PreconditionSpec, ...] = ()
     describe: str = ""
     """How to describe the action in messages, e.g. ``put {theme} into {destination}``."""
+    negation: str | None = None
+    """The action a negated command asks for instead: "don't leave the oven on" asks that the
+    oven be turned off, so its preconditions (is it on at all?) are checked."""
+    presuppose: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Verb phrases that take preconditions for granted: "set the glass down" presupposes the
+    robot holds the glass, while "put the glass on the coaster" does not."""
+    actuators: tuple[str, ...] = ()
+    """Device categories that carry out the action on the object's behalf: "lock the front
+    door" reads and drives the door's smart lock (one related to it, or named after it)."""
 
 
 class NeedSpec(_Spec):
@@ -194,6 +204,16 @@ class NeedSpec(_Spec):
     phrases: tuple[str, ...]
     purpose: str
     categories: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class _Index:
+    """Look-ups derived from an action library."""
+
+    verbs: dict[str, list[tuple[tuple[str, ...], str]]]
+    heads: frozenset[str]
+    polite: tuple[str, ...]
+    preconditions: dict[str, tuple[PreconditionSpec, ...]]
 
 
 class ActionLibrary(_Spec):
@@ -210,39 +230,53 @@ class ActionLibrary(_Spec):
     """Hazard rules, each added to the preconditions of the actions it names."""
     settings: dict[str, SettingSpec] = Field(default_factory=dict)
     """Device settings that ``value`` roles set."""
-    _verbs: dict[str, list[tuple[tuple[str, ...], str]]] = PrivateAttr(default_factory=dict)
-    _polite: tuple[str, ...] = PrivateAttr(default=())
 
     def model_post_init(self, _context: Any, /) -> None:
-        # Index verb phrases by their first word, longest first, so parsing looks at few phrases.
-        for name, spec in self.actions.items():
-            for phrase in spec.verbs:
-                tokens = tuple(phrase.split())
-                self._verbs.setdefault(tokens[0], []).append((tokens, name))
-        for phrases in self._verbs.values():
-            phrases.sort(key=lambda item: -len(item[0]))
-        self._polite = tuple(sorted(self.polite, key=len, reverse=True))
         for hazard in self.hazards:
             for action in hazard.actions:
                 if action not in self.actions:
                     raise ValueError(f"hazard {hazard.id!r} names an unknown action {action!r}")
+        for name, spec in self.actions.items():
+            if spec.negation is not None and spec.negation not in self.actions:
+                raise ValueError(f"action {name!r} names an unknown negation {spec.negation!r}")
+
+    @cached_property
+    def _index(self) -> _Index:
+        # Plain attributes once built: a pydantic model's private attributes are slow to read,
+        # and the parser reads these on every word.
+        verbs: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+        # Verb phrases by their first word, longest first, so parsing looks at few phrases.
+        for name, spec in self.actions.items():
+            for phrase in spec.verbs:
+                tokens = tuple(phrase.split())
+                verbs.setdefault(tokens[0], []).append((tokens, name))
+        for phrases in verbs.values():
+            phrases.sort(key=lambda item: -len(item[0]))
+        return _Index(
+            verbs=verbs,
+            heads=frozenset(verbs),
+            polite=tuple(sorted(self.polite, key=len, reverse=True)),
+            preconditions={
+                name: spec.preconditions + tuple(h for h in self.hazards if name in h.actions)
+                for name, spec in self.actions.items()
+            },
+        )
 
     def preconditions(self, action: str) -> tuple[PreconditionSpec, ...]:
         """The action's own preconditions, then the hazard rules that name it."""
-        own = self.actions[action].preconditions
-        return own + tuple(h for h in self.hazards if action in h.actions)
+        return self._index.preconditions[action]
 
     def verb_phrases(self, head: str) -> list[tuple[tuple[str, ...], str]]:
         """``(tokens, action)`` for every verb phrase starting with ``head``, longest first."""
-        return self._verbs.get(head, [])
+        return self._index.verbs.get(head, [])
 
     def verb_heads(self) -> frozenset[str]:
         """Every word a verb phrase can start with."""
-        return frozenset(self._verbs)
+        return self._index.heads
 
     def polite_prefixes(self) -> tuple[str, ...]:
         """The politeness prefixes, longest first."""
-        return self._polite
+        return self._index.polite
 
     def extend(
         self,

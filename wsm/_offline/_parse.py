@@ -13,7 +13,7 @@ from dataclasses import dataclass, field, replace
 from .._knowledge import Knowledge
 from ._library import ActionLibrary, ActionSpec
 
-__all__ = ["Clause", "NounPhrase", "ParsedInstruction", "parse", "split_speakers"]
+__all__ = ["Clause", "NounPhrase", "ParsedInstruction", "parse", "quantity", "split_speakers"]
 
 _DETERMINERS = frozenset(
     [
@@ -58,22 +58,37 @@ _SPATIAL = (
     "on the left of",
     "on the right of",
     "inside",
+    "out of",
     "in",
     "on",
     "at",
     "from",
 )
 _QUANTIFIED = re.compile(
-    r"^(one|any|either|some|all|both|each|several|a few|a couple) of "
-    r"(?:the |my |your |these |those )?(.+)$"
+    r"^(one|any|either|some|all|both|each|several|a few|a couple|(?:the )?rest|half|most"
+    r"|a bit|a little|a piece|a slice|a drop|a splash) of "
+    r"(?:the |my |your |these |those |this |that |his |her |our |their )?(.+)$"
 )
 _SPATIAL_RE = re.compile(r"(?<=\S)\s+(" + "|".join(re.escape(m) for m in _SPATIAL) + r")\s+(.+)$")
+_PLACES = "|".join(re.escape(m) for m in _SPATIAL)
+# "the remote that's on the table", "the lights down in the basement": a relative copula or a
+# direction adverb before a spatial phrase adds nothing to where the thing is
+_RELATIVE = re.compile(
+    r"\s+(?:that's|that is|that are|which is|which's|which are|that sits|that's sitting"
+    r"|sitting|lying|standing|down|up|over|out|back)(?=\s+(?:" + _PLACES + r")\s)"
+)
 _CLAUSE_SPLIT = re.compile(
     r"(\s*,\s*(?:and then|and after that|then|and|but|after that)\s+|\s*,\s*"
     r"|\s+(?:and then|and after that|then|and|but|after that)\s+)"
 )
 _CONTRAST = re.compile(r"(?:,\s*|\s+)(?:but not|not|rather than|instead of)\s+(.+)$")
-_SENTENCE_SPLIT = re.compile(r"(?<=[.!?;])\s+|\n+")
+# "…, the usual cotton wash", "… on the eco programme": the mode a device is to run, in
+# apposition or after "on"/"with"/"using" (never "in": "put the shirt in the wash" is a place)
+_MODE = re.compile(
+    r"(?:\s*,\s*|\s+(?:on|with|using)\s+)((?:the |a |an |my |your |our )?(?:[\w'-]+ ){0,3}?"
+    r"(?:program|programme|cycle|wash|mode)s?)$"
+)
+_SENTENCE_SPLIT = re.compile(r"(?<=[.!?;])\s+|\n+|\s+[-\u2013\u2014]+\s+")
 _SPEAKER_LABEL = re.compile(r"(?:^|(?<=[.!?])\s+)([A-Za-z][\w\-]*(?: [A-Za-z][\w\-]*)?):\s+")
 _SPEAKER_TURN = re.compile(
     r"""(?P<speaker>[A-Za-z][\w\- ]{0,30}?)\s*(?::|\bsays\b|\bsaid\b|\basks\b)\s*["“'‘]"""
@@ -113,6 +128,8 @@ class Clause:
     purpose: str | None = None
     excluded: list[NounPhrase] = field(default_factory=list)
     """What the instruction contrasts away ("turn off the lamp, not the TV")."""
+    mode: str | None = None
+    """A programme or mode named for a device ("start the washer, the usual cotton wash")."""
 
 
 @dataclass
@@ -122,6 +139,9 @@ class ParsedInstruction:
     clauses: list[Clause]
     purposes: list[str]
     unmapped: list[str]
+    mentions: list[NounPhrase] = field(default_factory=list)
+    """Things a statement of the utterance names ("the bagel's stuck in the toaster"), latest
+    last: what a later "it" may mean."""
 
 
 _INVISIBLE = dict.fromkeys(
@@ -144,7 +164,12 @@ def normalise(text: str) -> str:
     lower case, plain quotes, single spaces."""
     text = unicodedata.normalize("NFKC", text).translate(_INVISIBLE)
     text = text.replace("’", "'").replace("‘", "'").replace("“", '"').replace("”", '"')
-    return re.sub(r"\s+", " ", text).strip().lower()
+    text = re.sub(r"\s+", " ", text).strip().lower()
+    return _DRAWN_OUT.sub(r"\1", text) if _DRAWN_OUT.search(text) else text
+
+
+_DRAWN_OUT = re.compile(r"([a-z])\1{2,}")
+"""A letter drawn out ("pleeease", "sooo"): English spells no letter three times in a row."""
 
 
 def split_speakers(text: str) -> list[tuple[str | None, str]]:
@@ -173,6 +198,7 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     purposes: list[str] = []
     clauses: list[Clause] = []
     unmapped: list[str] = []
+    mentions: list[NounPhrase] = []
     for sentence in _SENTENCE_SPLIT.split(clean):
         sentence = sentence.strip(" .!?;,\"'")
         if not sentence:
@@ -185,6 +211,7 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
             clause = _clause(part, library, knowledge)
             if clause is None:
                 if _is_statement(part):
+                    mentions.extend(_mentions(part, knowledge))
                     continue
                 unmapped.append(part)
             else:
@@ -192,7 +219,7 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     for clause in clauses:
         if clause.purpose is None and purposes:
             clause.purpose = purposes[0]
-    return ParsedInstruction(clauses, purposes, unmapped)
+    return ParsedInstruction(clauses, purposes, unmapped, mentions)
 
 
 def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
@@ -206,10 +233,48 @@ def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
     return sentence, found
 
 
+_SUBJECT_DETS = r"(?:the|my|our|your|his|her|their|that|this|a|an|one|two|three|four|five|ten|\d+)"
 _STATEMENT = re.compile(
     r"^(?:i|i'm|im|i am|it's|its|it is|there|we|we're|he|she|they|they're|this is|that's)\b"
+    # "it makes the place smell nice", "it'll shift the mould": a subject "it", not an object
+    r"|^it(?:'\w+|\s+\w+s)\b"
     r"|^(?:the|my|our|your|his|her|their)\s+\w+(?:\s+\w+)?\s+(?:is|are|was|were|has|have)\b"
+    # "my tea's gone cold", "the bagel's stuck in the toaster", "that chicken's been in for ages"
+    r"|^" + _SUBJECT_DETS + r"\s+(?:\w+\s+)?\w+'(?:s|re|ve|ll|d)\s+(?:been|gone|got|stuck|still"
+    r"|already|just|not|going|getting|done|finished|ready|cold|hot|empty|full|broken|in|on|off"
+    r"|\w+ed)\b"
+    # "two minutes should do it", "that will be enough" (not "… would you", a tag question)
+    r"|^" + _SUBJECT_DETS + r"(?:\s+\w+){0,2}\s+(?:should|will|would|must|might|ought|needs?"
+    r"|looks?|seems?)\s+(?!you\b|we\b|i\b)\w"
 )
+
+
+_CONTRACTION = re.compile(r"'(?:s|re|ve|ll|d|m)\b")
+
+
+def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
+    """The known things a statement names, in order ("i'm finished with the iron": the iron)."""
+    words = _CONTRACTION.sub("", statement).split()
+    out: list[NounPhrase] = []
+    i = 0
+    while i < len(words):
+        for n in range(min(knowledge.max_words, len(words) - i), 0, -1):
+            phrase = " ".join(words[i : i + n])
+            if (
+                phrase not in _PRONOUNS
+                and phrase not in _SPEAKER_WORDS
+                and phrase not in _ROBOT_WORDS
+                and knowledge.canonical(phrase) is not None
+                and (i == 0 or words[i - 1] in _DETERMINERS)
+            ):
+                out.append(noun_phrase(phrase, knowledge))
+                i += n
+                break
+        else:
+            if i > 0 and words[i - 1] in _DETERMINERS and words[i].isalpha():
+                out.append(noun_phrase(words[i], knowledge))  # "the crumpet": a name, maybe
+            i += 1
+    return out
 
 
 def _is_statement(part: str) -> bool:
@@ -329,10 +394,14 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     if contrast is not None and contrast.start() > 0:
         excluded = [noun_phrase(contrast.group(1), knowledge)]
         text = text[: contrast.start()].strip(" ,")
+    mode = _MODE.search(text)
+    if mode is not None and mode.start() > 0:
+        text = text[: mode.start()].strip(" ,")
     instrument: str | None = None
     used = re.match(r"^(?:use|using)\s+(.+?)\s+to\s+(.+)$", text)
     if used:
         instrument, text = used.group(1), used.group(2)
+    text = _light_verb(text, library)
     words = [_base(w) if i == 0 else w for i, w in enumerate(text.split())]
     best: tuple[float, Clause] | None = None
     for tokens, action in library.verb_phrases(words[0]) if words else ():
@@ -357,10 +426,29 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
             negated=negated,
             purpose=purpose,
             excluded=excluded,
+            mode=mode.group(1) if mode is not None and mode.start() > 0 else None,
         )
         if best is None or score > best[0]:
             best = (score, clause)
     return None if best is None else best[1]
+
+
+_LIGHT_VERB = re.compile(
+    r"^give\s+(.+?)\s+(?:a|an)\s+(?:quick\s+|good\s+|light\s+|little\s+|proper\s+)?([a-z]+)\b(.*)$"
+)
+
+
+def _light_verb(text: str, library: ActionLibrary) -> str:
+    """ "Give the worktop a spray with the cleaner" is "spray the worktop with the cleaner": a
+    verb of the library used as a noun after "give X a", where that verb gives nothing to X."""
+    m = _LIGHT_VERB.match(text)
+    if m is None or m.group(1).split()[0] in ("me", "us", "him", "her", "them"):
+        return text
+    verb = m.group(2)
+    actions = [action for _, action in library.verb_phrases(verb)]
+    if not actions or any("beneficiary" in library.actions[a].roles for a in actions):
+        return text
+    return f"{verb} {m.group(1)}{m.group(3)}"
 
 
 _PARTICLES = frozenset(["out", "up", "off", "on", "down", "away", "back", "over"])
@@ -418,12 +506,19 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
     if n >= 2 and words[:1] == phrase[:1]:
         tail = phrase[1:]
         rest = words[1:]
+        if rest and rest[0] in _PARTICLES:
+            return None  # "turn off the lights down there" is not "turn … down"
         # "turn the light off", "keep it on": particle(s) at the end of the clause
         if len(rest) > len(tail) and rest[-len(tail) :] == tail:
             return rest[: -len(tail)], True
-        # "hang the towels out in the garden": a particle right after the object
+        # "hang the towels out in the garden": a particle right after the object; one followed
+        # by a noun phrase is a preposition ("put the kettle on the stove")
         if n == 2 and tail[0] in _PARTICLES and tail[0] in rest[1:]:
             k = rest.index(tail[0], 1)
+            if k + 1 < len(rest) and rest[k + 1] in _DETERMINERS:
+                return None
+            if k + 1 < len(rest) and rest[k + 1] == "of":
+                return rest, True  # "get the pot out of the cupboard": "out of" marks a role
             return rest[:k] + rest[k + 1 :], True
     return None
 
@@ -509,6 +604,17 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
     return roles
 
 
+# a preposition before a determiner opens a phrase of the first object ("the towel on the cooker")
+_NOT_BEFORE_SECOND_OBJECT = frozenset(
+    {"of", "for", "to", "with", "from", "and", "on", "onto", "in", "into", "at", "by", "near"}
+    | {"under", "over", "behind", "beside", "inside", "off", "out"}
+)
+# determiners that can open the second object of "give Dad his tablets", "pass Mum her glasses"
+_SECOND_OBJECT = frozenset(
+    ["the", "a", "an", "my", "your", "some", "this", "that", "his", "her", "their", "our"]
+)
+
+
 def _object_role(spec: ActionSpec) -> str | None:
     for role, r in spec.roles.items():
         if r.object:
@@ -525,11 +631,8 @@ def _indirect_object(chunk: list[str], spec: ActionSpec) -> tuple[str, str] | No
         return chunk[0], " ".join(chunk[1:])
     start = 1 if chunk[0] in _DETERMINERS else 0
     for i in range(start + 1, len(chunk) - 1):
-        if chunk[i] in ("the", "a", "an", "my", "your", "some", "this", "that"):
-            if (
-                chunk[i - 1] in ("of", "for", "to", "with", "from", "and")
-                or chunk[i - 1] in _DETERMINERS
-            ):
+        if chunk[i] in _SECOND_OBJECT:
+            if chunk[i - 1] in _NOT_BEFORE_SECOND_OBJECT or chunk[i - 1] in _DETERMINERS:
                 return None
             return " ".join(chunk[:i]), " ".join(chunk[i:])
     return None
@@ -551,6 +654,8 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
             text=text, head=parts[-1].head, category=None, plural=True, conjuncts=parts
         )
     near: NounPhrase | None = None
+    if " " in text:
+        text = _RELATIVE.sub("", text)
     m = _SPATIAL_RE.search(text)
     if m is not None:
         near = noun_phrase(m.group(2), knowledge)
@@ -558,6 +663,8 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     words = [w for w in re.split(r"\s+", text) if w]
     other = "other" in words or "another" in words
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
+    while len(words) > 1 and words[-1] in ("back", "away"):
+        words = words[:-1]  # "pop it back in the cupboard": a direction, not part of the thing
     if not words:
         return NounPhrase(
             text=text, head="one", category=None, pronoun="one", other=other, near=near
@@ -623,3 +730,50 @@ def _modifiers(words: list[str], knowledge: Knowledge) -> list[str]:
                 i += n
                 break
     return out
+
+
+_UNIT_WORDS = (
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
+    "fifteen sixteen seventeen eighteen nineteen"
+)
+_UNITS = {w: i for i, w in enumerate(_UNIT_WORDS.split(" "))}
+_TEN_WORDS = "twenty thirty forty fifty sixty seventy eighty ninety"
+_TENS = {w: 10 * (i + 2) for i, w in enumerate(_TEN_WORDS.split(" "))}
+_FRACTIONS = {"half": 0.5, "third": 1 / 3, "quarter": 0.25, "fifth": 0.2, "tenth": 0.1}
+_NUMBER = re.compile(r"^(-?\d+(?:\.\d+)?)\s*(.*)$")
+_WORD_SPLIT = re.compile(r"\s+|(?<=[a-z])-(?=[a-z])")
+_HEDGES = frozenset(
+    ["about", "around", "roughly", "approximately", "approx", "like", "maybe", "just"]
+)
+_NEGATIVE = frozenset(["minus", "negative"])
+
+
+def quantity(text: str) -> tuple[float, str, bool] | None:
+    """A spoken quantity: ``(number, unit words, fraction)``. Digits or number words ("twenty
+    one", "minus five"), hedged ("about 20"), or a fraction of a whole ("a third", "half",
+    "two thirds"), which ``fraction`` marks. ``None`` where the text is no quantity."""
+    words = [w for w in _WORD_SPLIT.split(text.strip()) if w]
+    while words and (words[0] in _HEDGES or words[0] in ("a", "an")):
+        words = words[1:]
+    sign = 1.0
+    if words and words[0] in _NEGATIVE:
+        sign, words = -1.0, words[1:]
+    if not words:
+        return None
+    m = _NUMBER.match(" ".join(words))
+    if m is not None:
+        return sign * float(m.group(1)), m.group(2).strip(), False
+    value: float | None = None
+    i = 0
+    if words[0] in _TENS:
+        value, i = float(_TENS[words[0]]), 1
+        if i < len(words) and words[i] in _UNITS and 0 < _UNITS[words[i]] < 10:
+            value, i = value + _UNITS[words[i]], i + 1
+    elif words[0] in _UNITS:
+        value, i = float(_UNITS[words[0]]), 1
+    share = words[i].removesuffix("s") if i < len(words) else ""
+    if share in _FRACTIONS and (value is None or value >= 1):
+        return sign * (value or 1.0) * _FRACTIONS[share], " ".join(words[i + 1 :]), True
+    if value is None:
+        return None
+    return sign * value, " ".join(words[i:]), False

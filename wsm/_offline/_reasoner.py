@@ -40,7 +40,7 @@ from .._world import WorldState
 from ..taxonomy import Taxonomy, load_taxonomy
 from ._library import ActionLibrary, ActionSpec, Applicability, EvidenceSpec, PreconditionSpec
 from ._library import load_library as _load_library
-from ._parse import Clause, noun_phrase, parse
+from ._parse import Clause, noun_phrase, parse, quantity
 from ._resolve import Referent, resolve
 
 __all__ = ["OfflineReasoner"]
@@ -56,6 +56,7 @@ _KIND = {
 _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
 _MAX_REQUESTS = 5
 _ROLE = re.compile(r"[a-z_]+")
+_DIGITS = re.compile(r"(-?\d+(?:\.\d+)?)\s*(.*)$")
 
 
 @dataclass
@@ -84,7 +85,7 @@ class _Frame:
                 return " and the ".join(labels)
             return ref.noun
         if ref.bound is not None:
-            entity = world.entity(ref.bound)
+            entity = world.entity(ref.via or ref.bound)
             if entity is None:
                 return ref.bound
             return entity.label
@@ -115,6 +116,17 @@ class OfflineReasoner(Reasoner):
         text, excluded = self._corrected(instruction, context)
         parsed = parse(text, self.library, self.knowledge)
         antecedents: list[str] = list(context.attended)
+        if parsed.mentions:
+            # "the bagel's stuck in the toaster - dig it out": what a statement names is what
+            # a later "it" most likely means, before anything attended earlier
+            named = [
+                ref.ids[0]
+                for np in parsed.mentions
+                if (ref := resolve(np, w, self.knowledge, speaker=speaker, antecedents=[])).status
+                == "found"
+                and len(ref.ids) == 1
+            ]
+            antecedents = list(dict.fromkeys([*named, *antecedents]))
         frames: list[_Frame] = []
         clauses = _one_per_conjunct(self._paired(parsed.clauses))
         for index, clause in enumerate(clauses):
@@ -125,9 +137,16 @@ class OfflineReasoner(Reasoner):
             frames.append(frame)
         others = self._other_requests(context, w, antecedents)
         constraints: list[Constraint] = []
+        deciding = list(frames)  # the frame whose bindings each constraint's requests use
         for frame in frames:
             if not frame.clause.negated:
                 constraints.extend(self._constraints(frame, w, others))
+            elif frame.spec.negation is not None:
+                # "don't leave the oven on" asks for the oven to be off: is it on at all?
+                counter = replace(frame.clause, action=frame.spec.negation, negated=False)
+                asked = self._bind(frame.index, counter, w, speaker, list(antecedents), excluded)
+                deciding[frame.index] = asked
+                constraints.extend(self._constraints(asked, w, others))
         view = KnowledgeView(w, self.knowledge)
         outcomes = [(c, evaluate(c.predicate, view)) for c in constraints]
         pre = [(c, o.value) for c, o in outcomes]
@@ -138,7 +157,7 @@ class OfflineReasoner(Reasoner):
             for c, o in outcomes
             if c.critical and o.value is not TriState.UNKNOWN and any(f.default for f in o.facts)
         }
-        requests = self._requests(pre, frames, w, context, guessed)
+        requests = self._requests(pre, deciding, w, context, guessed)
         human = HumanState(
             intent=tuple(self._action_frame(f, w, speaker) for f in frames),
             physical=tuple(self._beliefs(context, w, speaker)),
@@ -300,6 +319,8 @@ class OfflineReasoner(Reasoner):
                 frame.bindings[role] = ref.bound
             elif ref.status == "virtual":
                 frame.bindings[role] = ref.category or ref.noun
+        if spec.actuators:
+            self._actuate(frame, w)
         for ref in frame.refs.values():
             for entity_id in ref.ids:
                 if entity_id in antecedents:
@@ -310,6 +331,36 @@ class OfflineReasoner(Reasoner):
                 for entity_id in reversed(mentioned.ids):
                     antecedents.insert(0, entity_id)
         return frame
+
+    def _actuate(self, frame: _Frame, w: WorldState) -> None:
+        """ "Lock the front door": the device that acts for the object (a smart lock related to
+        it, or named after it) is what the command reads and drives, if there is exactly one."""
+        role = next((r for r, s in frame.spec.roles.items() if s.object), None)
+        ref = frame.refs.get(role) if role else None
+        named = w.entity(ref.bound) if ref is not None and ref.bound else None
+        if role is None or ref is None or named is None:
+            return
+        actuators = frame.spec.actuators
+        if any(self.knowledge.is_a(named.category or named.id, a) for a in actuators):
+            return
+        if w.value(named.id, "operations") is not None:
+            return  # it is a device of its own
+        related = {
+            r.object if r.subject == named.id else r.subject
+            for r in w.relations()
+            if named.id in (r.subject, r.object) and r.relation != "located_in"
+        }
+        prefix = named.label.lower() + " "
+        found = [
+            e.id
+            for e in w.entities()
+            if e.id != named.id
+            and any(self.knowledge.is_a(e.category or e.id, a) for a in actuators)
+            and (e.id in related or e.name.lower().startswith(prefix))
+        ]
+        if len(found) == 1:
+            frame.refs[role] = replace(ref, ids=found, via=named.id)
+            frame.bindings[role] = found[0]
 
     def _default(
         self,
@@ -332,6 +383,11 @@ class OfflineReasoner(Reasoner):
             return Referent(category, [], category=category, status="virtual")
         if default == "$robot":
             return Referent("robot", ["robot"], status="robot")
+        if default == "$policies":  # the house rules, each checked on its own
+            ids = sorted(p.id for p in w.policies())
+            return Referent("house rules", ids, status="found", plural=True) if ids else None
+        if default.startswith("$owner:"):  # "Tom's room": Tom
+            return self._owner(default.removeprefix("$owner:"), frame, w)
         if default == "$topic":
             return Referent("it", antecedents[:1], status="found") if antecedents else None
         if default == "$venue":
@@ -359,6 +415,33 @@ class OfflineReasoner(Reasoner):
             return Referent("outside", [], category="outdoors", status="virtual")
         return None
 
+    def _owner(self, role: str, frame: _Frame, w: WorldState) -> Referent | None:
+        """Whose the role's filler is: the person a possessive names ("Tom's room"), else one
+        recorded as its owner or occupant."""
+        np = frame.clause.roles.get(role)
+        ref = frame.refs.get(role)
+        people = [e for e in w.entities() if e.kind == "person"]
+        for word in np.modifiers if np is not None else ():
+            name = word.removesuffix("'s")
+            if name == word:
+                continue
+            found = [e for e in people if name in (e.id.lower(), e.name.lower())]
+            if len(found) == 1:
+                return Referent(found[0].label, [found[0].id], status="found")
+        place = ref.bound if ref is not None else None
+        if place is None:
+            return None
+        owners = {
+            r.object
+            for r in w.relations(subject=place)
+            if r.relation in ("owned_by", "belongs_to", "occupied_by")
+        }
+        if len(owners) == 1:
+            owner = next(iter(owners))
+            entity = w.entity(owner)
+            return Referent(entity.label if entity else owner, [owner], status="found")
+        return None
+
     def _setting_named(self, clause: Clause, spec: ActionSpec) -> tuple[Clause, str | None]:
         """Take a setting word off the object ("the TV volume", "the volume of the TV")."""
         role = next((r for r, s in spec.roles.items() if s.object), None)
@@ -377,12 +460,16 @@ class OfflineReasoner(Reasoner):
     def _quantity(self, text: str, f: _Frame, setting: str | None, w: WorldState) -> Referent:
         """A value role: the number, and the setting it is for (named, implied by its unit, or
         the device category's usual one)."""
-        m = re.search(r"(-?\d+(?:\.\d+)?)\s*(.*)$", text)
-        if m is None:
-            return Referent(text, [], status="unresolved")
-        number = float(m.group(1))
+        spoken = quantity(text)  # "21 degrees", "minus five", "about a third"
+        if spoken is None:
+            m = _DIGITS.search(text)
+            if m is None:
+                return Referent(text, [], status="unresolved")
+            spoken = (float(m.group(1)), m.group(2).strip(), False)
+        number, unit, fraction = spoken
+        if fraction:  # a share of the whole range: a percentage
+            number, unit = float(round(number * 100)), "%"
         value: float | int = int(number) if number.is_integer() else number
-        unit = m.group(2).strip()
         settings = self.library.settings
         if setting is None and unit:
             setting = next((n for n, s in settings.items() if unit in s.units), None)
@@ -628,7 +715,8 @@ class OfflineReasoner(Reasoner):
                     predicate=predicate,
                     severity=pre.severity,
                     critical=pre.critical,
-                    presupposed=pre.presupposed,
+                    presupposed=pre.presupposed
+                    or pre.id in f.spec.presuppose.get(f.clause.verb, ()),
                     frame=f.index,
                     repair=pre.repair,
                     alternatives=self._alternatives(pre, labels, f, w),
@@ -654,7 +742,7 @@ class OfflineReasoner(Reasoner):
             r.object if r.subject == bound else r.subject
             for r in w.relations()
             if bound in (r.subject, r.object)
-            and r.relation != "located_in"
+            and (r.relation != "located_in" or "located_in" in spec.relations)
             and (not spec.relations or r.relation in spec.relations)
         }
         flt = EntityFilter.model_validate(spec.filter)
@@ -1057,6 +1145,12 @@ def _substitute(template: Any, bindings: dict[str, Any]) -> Any:
     return template
 
 
+_SLOT = re.compile(r"\{(?:noun:)?([a-z_]+)\}")
+_OPTIONAL = re.compile(r"\[([^\]]*)\]")
+_NOUN_SLOT = re.compile(r"\{noun:([a-z_]+)\}")
+_THE_YOU = re.compile(r"\bthe you\b")
+
+
 def _render(template: str, labels: dict[str, str], f: _Frame) -> str:
     """Fill ``{role}`` and ``{noun:role}``; a ``[...]`` segment is dropped if a role is unfilled."""
 
@@ -1065,20 +1159,22 @@ def _render(template: str, labels: dict[str, str], f: _Frame) -> str:
         return ref.noun if ref is not None else m.group(1)
 
     def optional(m: re.Match[str]) -> str:
-        roles = re.findall(r"\{(?:noun:)?([a-z_]+)\}", m.group(1))
+        roles = _SLOT.findall(m.group(1))
         filled = all(r in f.refs or (r in labels and r not in f.spec.roles) for r in roles)
         return m.group(1) if filled else ""
 
-    text = re.sub(r"\[([^\]]*)\]", optional, template)
-    text = re.sub(r"\{noun:([a-z_]+)\}", noun, text)
+    text = _OPTIONAL.sub(optional, template) if "[" in template else template
+    text = _NOUN_SLOT.sub(noun, text) if "{noun:" in text else text
     for role, ref in f.refs.items():  # people and pronouns take no article: "talk to Ann"
-        if ref.status in ("speaker", "robot") or (
-            ref.status == "found" and len(ref.ids) == 1 and ref.ids[0] == f.speaker
+        if (
+            ref.status in ("speaker", "robot")
+            or (ref.status == "found" and len(ref.ids) == 1 and ref.ids[0] == f.speaker)
+            or "'s " in labels.get(role, "")  # "enter Tom's room", not "the Tom's room"
         ):
             text = text.replace("the {" + role + "}", "{" + role + "}")
     for role, label in labels.items():
         text = text.replace("{" + role + "}", label)
-    return re.sub(r"\bthe you\b", "you", text)
+    return _THE_YOU.sub("you", text) if "the you" in text else text
 
 
 def _uncertainty(context: InteractionContext) -> float:

@@ -35,6 +35,8 @@ class Referent:
     """Any single match will do ("one of the cups")."""
     assumed_contents: bool = False
     """The container was named by place, its contents only assumed ("the coffee in the mug")."""
+    via: str | None = None
+    """The entity the words named, where a device acts for it (the front door's smart lock)."""
 
     @property
     def bound(self) -> str | None:
@@ -95,6 +97,29 @@ def resolve(
                 anchor, noun=np.head, category=np.category, contents=True, assumed_contents=True
             )
         near = anchor.bound
+        a_place = np.near.category is not None and knowledge.is_a(np.near.category, "place")
+        if a_place and anchor.ids and np.near.head != np.near.category:
+            # "in the attic" is not the kitchen, though both are rooms: the word must name it
+            said = {np.near.head, *singulars(np.near.head)}
+            ids = [i for i in anchor.ids if (e := world.entity(i)) and said & _words_of(e)]
+            status = "found" if len(ids) == 1 else "ambiguous" if ids else "missing"
+            anchor = replace(anchor, ids=ids, status=status)
+            near = anchor.bound
+        if a_place and not anchor.ids and anchor.status in ("missing", "virtual"):
+            # "the fan in the attic" where there is no attic: nothing matches
+            nowhere = EntityFilter(
+                categories=(np.category,) if np.category else (),
+                names=(np.head,),
+                near=f"<{np.near.text}>",  # a place that is not there: nothing is near it
+            )
+            return Referent(np.text, [], np.category, "missing", nowhere, np.plural)
+    room = None
+    place = world.entity(near) if near is not None else None
+    if place is not None and (
+        place.kind == "room" or knowledge.is_a(place.category or place.id, "room")
+    ):
+        # "my tablets from the kitchen": anywhere in the room, on the counter too
+        room, near = near, None
     exclude = tuple(excluded)
     if np.other:
         exclude += tuple(antecedents[:1])
@@ -124,13 +149,27 @@ def resolve(
     if not candidates and np.category and knowledge.is_a(np.category, "substance"):
         # "the water" usually means the container it is in
         flt = EntityFilter(
-            names=names,
+            # a bottle called "bleach" is the bleach, even where the word is the category
+            names=tuple(dict.fromkeys([*names, np.head, np.text])),
             contents=(np.head, np.category),
             exclude=exclude,
             near=near,
             most_specific=True,
         )
         candidates = matching_entities(flt, view, knowledge)
+    if not candidates and np.category is not None:
+        # nothing of the kind, but a pot called "yogurt" is the yogurt
+        called = EntityFilter(
+            names=tuple(dict.fromkeys([np.head, np.text])),
+            exclude=exclude,
+            near=near,
+            most_specific=True,
+        )
+        named = [
+            e for e in matching_entities(called, view, knowledge) if e.kind not in _NON_REFERENTS
+        ]
+        if named:
+            candidates, flt = named, called
     if not candidates and np.category is None and not np.modifiers:
         # "the charger" for a "phone charger" nobody put in the table: the name's head noun
         heads = [
@@ -148,8 +187,32 @@ def resolve(
     contents = substance and any(
         not knowledge.is_a(e.category or e.id, "substance") for e in candidates
     )
+    if near is not None and len(candidates) > 1:
+        # "the book on the desk": what is on it, before what merely shares its room
+        direct = {
+            r.object if r.subject == near else r.subject
+            for r in world.relations()
+            if near in (r.subject, r.object)
+        }
+        touching = [e for e in candidates if e.id in direct]
+        if touching and len(touching) < len(candidates):
+            flt = flt.model_copy(
+                update={"exclude": (*flt.exclude, *(e.id for e in candidates if e not in touching))}
+            )
+            candidates = touching
+    if room is not None:
+        inside = [e for e in candidates if e.id != room and _within(e.id, room, world)]
+        flt = flt.model_copy(
+            update={"exclude": (*flt.exclude, *(e.id for e in candidates if e not in inside))}
+        )
+        candidates = inside
     narrowed = _narrow(candidates, attributes, view)
     full = flt.model_copy(update={"attributes": attributes})
+    if len(narrowed) > 1 and attributes.get("size") in ("large", "small"):
+        sized = _by_size(narrowed, attributes["size"] == "large", view)
+        dropped = tuple(e.id for e in narrowed if e not in sized)
+        full = full.model_copy(update={"exclude": (*full.exclude, *dropped)})
+        narrowed = sized
     if np.modifiers:
         kept, place_missing = _modified(narrowed, np.modifiers, world, knowledge)
         if place_missing:
@@ -217,6 +280,21 @@ def _modified(
     return keep, False
 
 
+def _within(entity_id: str, room: str, world: WorldState) -> bool:
+    """Whether the entity is in the room, directly or inside something there."""
+    seen = {entity_id}
+    frontier = [entity_id]
+    while frontier:
+        current = frontier.pop()
+        for r in world.relations(subject=current):
+            if r.relation in ("located_in", "in", "on", "inside") and r.object not in seen:
+                if r.object == room:
+                    return True
+                seen.add(r.object)
+                frontier.append(r.object)
+    return False
+
+
 def _words_of(entity: Entity) -> set[str]:
     """Every way the entity is called, and each of those names' words."""
     names = {entity.id.lower().replace("_", " "), entity.name.lower(), entity.category.lower()}
@@ -227,7 +305,11 @@ def _words_of(entity: Entity) -> set[str]:
 def _qualified(entity: Entity, knowledge: Knowledge) -> bool:
     """Whether the entity's name carries a qualifier of its own ("front door", "TV remote")."""
     name = entity.name.lower()
-    return len(name.split()) > 1 and knowledge.canonical(name) is None
+    if len(name.split()) < 2 or knowledge.canonical(name) is not None:
+        return False
+    # "blue pill box": a colour or size says how it looks, not what it is called
+    plain = " ".join(w for w in name.split() if w not in knowledge.adjectives)
+    return plain != "" and knowledge.canonical(plain) is None
 
 
 def _one_near(
@@ -273,6 +355,39 @@ def _narrow(
         if ok:
             keep.append(e)
     return keep
+
+
+_SIZE_MEASURES = (
+    "diameter_cm",
+    "length_cm",
+    "height_cm",
+    "width_cm",
+    "size_cm",
+    "capacity_l",
+    "capacity_ml",
+    "volume_l",
+    "volume_ml",
+    "weight_kg",
+    "weight_g",
+)
+
+
+def _by_size(candidates: list[Entity], largest: bool, view: KnowledgeView) -> list[Entity]:
+    """ "The big pot" of two pots whose sizes nobody labelled: the one that measures most (the
+    small one: least), by the first measure every candidate has; else all stay candidates."""
+    for measure in _SIZE_MEASURES:
+        sizes: list[tuple[float, Entity]] = []
+        for e in candidates:
+            fact = view.fact(e.id, measure)
+            value = fact.value if fact is not None and not fact.absent else None
+            if not isinstance(value, int | float) or isinstance(value, bool):
+                break
+            sizes.append((float(value), e))
+        else:
+            ranked = sorted(sizes, key=lambda item: item[0], reverse=largest)
+            if ranked[0][0] != ranked[1][0]:
+                return [ranked[0][1]]
+    return candidates
 
 
 def _other_one(

@@ -43,7 +43,8 @@ def _taxonomy_text(taxonomy: Taxonomy) -> str:
 
 def _checks_text(library: ActionLibrary) -> str:
     by_channel: dict[str, dict[str, set[str]]] = {}
-    specs = [p for a in library.actions.values() for p in a.preconditions]
+    # the library's view includes the hazard rules attached to each action
+    specs = [p for name in library.actions for p in library.preconditions(name)]
     if library.multi_user is not None:
         specs.append(library.multi_user)
     for pre in specs:
