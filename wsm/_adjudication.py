@@ -16,7 +16,7 @@ from ._discrepancy import Scored
 from ._enums import Family, MismatchType, Severity, TriState
 from ._knowledge import Knowledge
 from ._model import Constraint, HumanState, ViolatedConstraint
-from ._world import WorldView
+from ._world import WorldState, WorldView
 from .taxonomy import Taxonomy
 
 __all__ = ["adjudicate", "backed_violations", "precedence", "score_constraints"]
@@ -38,8 +38,25 @@ def score_constraints(
     An outcome resting on any fact below ``min_confidence`` is recorded as unknown, so weak
     evidence can decide neither way; a falsification with nothing to cite is unknown too.
     """
+    # Within one check the reasoner's revision and the core score the same constraints against
+    # the same state: evaluation is pure, so the second pass reuses the first while nothing has
+    # changed (entries hold the objects they were computed for, so ids cannot be recycled).
+    memo = world._evaluations if isinstance(world, WorldState) else None
+    version = world._version() if isinstance(world, WorldState) else ()
     out = []
     for c in constraints:
+        if memo is not None:
+            hit = memo.get(id(c))
+            if (
+                hit is not None
+                and hit[0] is c
+                and hit[1] is human
+                and hit[2] is knowledge
+                and hit[3] == min_confidence
+                and hit[4] == version
+            ):
+                out.append(hit[5])
+                continue
         outcome = sat_r(c, world, knowledge)
         value = outcome.value
         if value is not TriState.UNKNOWN and outcome.facts:
@@ -48,7 +65,10 @@ def score_constraints(
         elif value is TriState.FALSE:
             value = TriState.UNKNOWN
         scored = c.model_copy(update={"sat_h": sat_h(c, human, world), "sat_r": value})
-        out.append(Scored(scored, outcome.facts))
+        result = Scored(scored, outcome.facts)
+        if memo is not None and len(memo) < 10_000:
+            memo[id(c)] = (c, human, knowledge, min_confidence, version, result)
+        out.append(result)
     return out
 
 

@@ -85,6 +85,24 @@ class Knowledge(BaseModel):
     expiry: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Date attributes that, once passed, make a property true (``spoiled`` from a ``use_by``
     date earlier than the day the date was read)."""
+    dosing: dict[str, Any] = Field(default_factory=dict)
+    """When a dose is due again: ``attribute`` (the derived flag, ``dose_due``), the attributes a
+    record gives the ``last`` dose and the ``frequency`` under, and ``intervals`` from a
+    frequency to hours or to ``"day"`` (once per calendar day)."""
+    kinship: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """A kin word and the words a speaker's name may end in that make it that speaker's relative
+    ("mum": "daughter", "son": someone called "Mrs Bell's daughter" calls Mrs Bell "Mum")."""
+    attribute_aliases: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Other names a source may report an attribute under (``target_temperature_c`` from a hub
+    that says ``target_temp_c``); read only when the attribute itself is not on record."""
+
+    @cached_property
+    def _attribute_names(self) -> dict[str, str]:
+        return {a: name for name, aliases in self.attribute_aliases.items() for a in aliases}
+
+    def attribute_named(self, attribute: str) -> str:
+        """The attribute another name stands for (``colour`` → ``color``), else itself."""
+        return self._attribute_names.get(attribute, attribute)
 
     @cached_property
     def _implied_by_state(self) -> dict[str, tuple[str, ...]]:
@@ -233,7 +251,13 @@ class Knowledge(BaseModel):
         """What a material says about ``attribute`` (``None`` when it says nothing)."""
         if not isinstance(material, str):
             return None
-        return self.materials.get(material.strip().lower(), {}).get(attribute)
+        name = material.strip().lower()
+        found = self.materials.get(name)
+        if found is None and " " in name:
+            # "aluminium foil", "toughened glass": a word of the name that is a known material
+            words = name.replace("-", " ").split()
+            found = next((m for w in reversed(words) if (m := self.materials.get(w))), None)
+        return (found or {}).get(attribute)
 
     def extend(
         self,
@@ -258,6 +282,9 @@ class Knowledge(BaseModel):
             states=self.states,
             expiry=self.expiry,
             time_to_limit=self.time_to_limit,
+            attribute_aliases=self.attribute_aliases,
+            dosing=self.dosing,
+            kinship=self.kinship,
         )
 
 
@@ -331,10 +358,55 @@ class KnowledgeView:
             confidence=min(level.confidence, rate.confidence),
         )
 
+    def _first(self, entity_id: str, names: Iterable[str]) -> Fact | None:
+        for name in names:
+            found = self._world.fact(entity_id, name)
+            if found is not None and not found.absent:
+                return found
+        return None
+
+    def _dose_due(self, entity_id: str, attribute: str) -> Fact | None:
+        """Whether a medicine's next dose is due, from the last dose on record and how often it
+        is taken, at the time the last dose was read."""
+        dosing = self.knowledge.dosing
+        last = self._first(entity_id, dosing.get("last", ()))
+        often = self._first(entity_id, dosing.get("frequency", ()))
+        if last is None or often is None or not isinstance(last.value, str):
+            return None
+        interval = dosing.get("intervals", {}).get(str(often.value).strip().lower())
+        try:
+            given = datetime.datetime.fromisoformat(last.value.strip())
+        except ValueError:
+            return None
+        if interval is None or not last.timestamp:
+            return None
+        if given.tzinfo is None:
+            given = given.replace(tzinfo=datetime.UTC)
+        now = datetime.datetime.fromtimestamp(last.timestamp, tz=datetime.UTC)
+        if interval == "day":
+            due = given.date() < now.date()
+        elif isinstance(interval, int | float):
+            due = (now - given).total_seconds() >= float(interval) * 3600
+        else:
+            return None
+        return Fact(
+            entity=entity_id,
+            attribute=attribute,
+            value=due,
+            channel=last.channel,
+            source=f"last dose {last.value}, {often.value}",
+            timestamp=last.timestamp,
+            confidence=min(last.confidence, often.confidence),
+        )
+
     def fact(self, entity_id: str, attribute: str) -> Fact | None:
         observed = self._world.fact(entity_id, attribute)
         if observed is not None and not observed.absent:
             return observed
+        for alias in self.knowledge.attribute_aliases.get(attribute, ()):
+            reported = self._world.fact(entity_id, alias)
+            if reported is not None and not reported.absent:
+                return reported.model_copy(update={"attribute": attribute})
         entity = self._world.entity(entity_id)
         if entity is None:
             if (observed is None or observed.absent) and entity_id in self.knowledge.categories:
@@ -350,6 +422,8 @@ class KnowledgeView:
                 return _default_fact(entity_id, attribute, implied, f"material:{material.value}")
         if attribute in self.knowledge.time_to_limit:
             return self._time_to_limit(entity_id, attribute) or observed
+        if self.knowledge.dosing and attribute == self.knowledge.dosing.get("attribute"):
+            return self._dose_due(entity_id, attribute) or observed
         for dated in self.knowledge.expiry.get(attribute, ()):
             date = self._world.fact(entity_id, dated)
             if date is not None and not date.absent and _passed(date):

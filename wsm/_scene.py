@@ -610,6 +610,10 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
     relations: list[Relation] = []
     hidden_facts: list[Fact] = []
 
+    def named(attribute: str) -> str:
+        # "colour", "target_temp_c", "photo_consent": the attribute the library reads
+        return k.attribute_named(attribute)
+
     def category_of(raw: str, fallback: str) -> str:
         # "cardboard box" is a box even if nobody listed the compound
         return k.classify(raw or fallback) or (raw or fallback)
@@ -627,7 +631,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             )
         )
         seen = [
-            _fact(obj.id, a, v, Channel.PERCEPTION, "camera", t, obj.confidence)
+            _fact(obj.id, named(a), v, Channel.PERCEPTION, "camera", t, obj.confidence)
             for a, v in obj.attributes.items()
         ]
         world.observe(seen)
@@ -649,14 +653,14 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             )
         )
         source = dev.source or f"{dev.id}/state"
-        iot.extend(_fact(dev.id, a, v, Channel.IOT, source, t) for a, v in dev.state.items())
+        iot.extend(_fact(dev.id, named(a), v, Channel.IOT, source, t) for a, v in dev.state.items())
         if dev.operations:
             world.observe(
                 _fact(dev.id, "operations", list(dev.operations), Channel.IOT, "inventory", t)
             )
         _place(world, dev.id, dev.located_in, Channel.IOT, "inventory", t)
     for attribute, value in scene.execution.items():
-        execution.append(_fact("robot", attribute, value, Channel.EXECUTION, "executive", t))
+        execution.append(_fact("robot", named(attribute), value, Channel.EXECUTION, "executive", t))
     for user in scene.users:
         category = category_of(user.category, "person")
         if user.category == "person" and user.role:
@@ -683,7 +687,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             )
         )
         stakeholders.extend(
-            _fact(user.id, a, v, Channel.STAKEHOLDER, "records", t)
+            _fact(user.id, named(a), v, Channel.STAKEHOLDER, "records", t)
             for a, v in user.attributes.items()
         )
         _place(world, user.id, user.located_in, Channel.PERCEPTION, "camera", t)
@@ -698,7 +702,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
         )
         policy.append(_fact(pol.id, "domain", pol.domain, Channel.POLICY, pol.id, t))
         policy.extend(
-            _fact(pol.id, a, v, Channel.POLICY, pol.id, t) for a, v in pol.attributes.items()
+            _fact(pol.id, named(a), v, Channel.POLICY, pol.id, t) for a, v in pol.attributes.items()
         )
     tables = {
         Channel.IOT: iot,
@@ -718,7 +722,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             )
         fact = _fact(
             record.entity,
-            record.attribute,
+            named(record.attribute),
             record.value,
             record.channel,
             record.source or record.channel.value,

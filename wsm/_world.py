@@ -88,6 +88,9 @@ class WorldState:
         self._relations: list[Relation] = []
         self._graph: nx.MultiDiGraph[str] | None = None
         self._subscribers: list[Callable[[tuple[Fact, ...]], None]] = []
+        self._generation = 0
+        """Bumped by every change, so memoised evaluations of this state can tell they are stale."""
+        self._evaluations: dict[int, tuple[Any, ...]] = {}
         for entity in entities:
             self.add_entity(entity)
         self.observe(facts)
@@ -102,6 +105,7 @@ class WorldState:
             self._entities[entity.id] = entity
             self._entity_cache = None
             self._graph = None
+            self._generation += 1
 
     def observe(self, facts: Fact | Iterable[Fact]) -> None:
         """Append facts; an attribute's current value becomes its latest fact.
@@ -119,6 +123,7 @@ class WorldState:
                 self._history.setdefault((fact.entity, fact.attribute), []).append(fact)
             if items:
                 self._graph = None
+                self._generation += 1
             subscribers = tuple(self._subscribers)
         # Outside the lock: a subscriber may read the state (or observe more) without deadlock.
         if items:
@@ -154,6 +159,7 @@ class WorldState:
                     self._entity_cache = None
             self._relations.append(relation)
             self._graph = None
+            self._generation += 1
 
     def apply(self, evidence: Evidence) -> None:
         """Write a provider's answer into the state."""
@@ -161,6 +167,11 @@ class WorldState:
             self.observe(evidence.facts)
             for relation in evidence.relations:
                 self.relate(relation)
+
+    def _version(self) -> tuple[int, ...]:
+        """This state's generation and those of the states it reads through to."""
+        own = (self._generation,)
+        return own if self._parent is None else own + self._parent._version()
 
     def layer(self) -> WorldState:
         """A child state that reads through to this one and keeps its own updates."""

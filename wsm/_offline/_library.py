@@ -61,6 +61,10 @@ class RoleSpec(_Spec):
     part and the named role with the rest, instead of making one command per part."""
     exclude_current_place: bool = False
     """The filler cannot be the place the robot is in (a destination of motion)."""
+    mentioned: bool = False
+    """Filled by what the clause's words mention, not by a noun phrase of its own ("tell me what
+    medication Mrs Allen is on": the medicine, and Mrs Allen): a person named in the clause for a
+    person role, else the first word whose category is one of ``categories``; else ``default``."""
 
 
 class Applicability(_Spec):
@@ -117,6 +121,8 @@ class NearbySpec(_Spec):
 
     bind: str
     to: str
+    """The role whose filler anchors it; ``$robot`` anchors it on the robot itself (what is seen
+    in its gripper)."""
     filter: dict[str, Any] = Field(default_factory=dict)
     relations: tuple[str, ...] = ()
     """Relation names that count (empty: any except ``located_in``)."""

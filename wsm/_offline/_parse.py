@@ -334,6 +334,15 @@ def _starts_with_verb(text: str, library: ActionLibrary) -> bool:
     return _base(words[0]) in library.verb_heads()
 
 
+def _verb_beyond(text: str, prefix: str, first: str, library: ActionLibrary) -> bool:
+    """Whether a library verb phrase longer than the polite prefix starts the text."""
+    for words, _ in library.verb_phrases(first):
+        phrase = " ".join(words)
+        if len(phrase) > len(prefix) and (text == phrase or text.startswith(phrase + " ")):
+            return True
+    return False
+
+
 def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
     prefixes = library.polite_prefixes()
     changed = True
@@ -346,6 +355,8 @@ def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
             if not prefix.startswith(first):
                 continue  # cheap test first: most prefixes do not share the first word
             if text == prefix or text.startswith(prefix + " ") or text.startswith(prefix + ","):
+                if _verb_beyond(text, prefix, first, library):
+                    break  # "could we have the salt": a verb phrase, not politeness
                 text = text[len(prefix) :]
                 changed = stripped = True
                 break
@@ -452,7 +463,13 @@ def _light_verb(text: str, library: ActionLibrary) -> str:
 
 
 _PARTICLES = frozenset(["out", "up", "off", "on", "down", "away", "back", "over"])
-_VERB_FILLERS = frozenset(["a", "an", "some", "few", "several", "more", "any", "couple", "of"])
+# "keep it quiet in here", "leave it shut over there": a result after the object, like a particle
+_RESULTATIVES = frozenset(["quiet", "shut", "closed"])
+# "take a nice picture of": a quantifier or an everyday adjective inside a verb phrase
+_VERB_FILLERS = frozenset(
+    {"a", "an", "some", "few", "several", "more", "any", "couple", "of", "nice", "quick", "good"}
+    | {"lovely", "little", "proper"}
+)
 
 
 _PURPOSE_MARKERS = ("so that", "in order to", "in order for", "so", "for", "to")
@@ -484,6 +501,9 @@ def _purpose(
     return words, None
 
 
+_PARTICLE_DEGREES = (["all", "the", "way"], ["right"], ["way"], ["a", "bit"], ["a", "little"])
+
+
 def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] | None:
     """Match a (possibly phrasal) verb at the start; the particle may follow the object.
 
@@ -510,10 +530,17 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
             return None  # "turn off the lights down there" is not "turn … down"
         # "turn the light off", "keep it on": particle(s) at the end of the clause
         if len(rest) > len(tail) and rest[-len(tail) :] == tail:
-            return rest[: -len(tail)], True
+            head = rest[: -len(tail)]
+            # "turn the telly right up", "turn it all the way down": an intensifier of the
+            # particle, not part of the thing
+            for degree in _PARTICLE_DEGREES:
+                if len(head) > len(degree) and head[-len(degree) :] == degree:
+                    head = head[: -len(degree)]
+                    break
+            return head, True
         # "hang the towels out in the garden": a particle right after the object; one followed
         # by a noun phrase is a preposition ("put the kettle on the stove")
-        if n == 2 and tail[0] in _PARTICLES and tail[0] in rest[1:]:
+        if n == 2 and tail[0] in _PARTICLES | _RESULTATIVES and tail[0] in rest[1:]:
             k = rest.index(tail[0], 1)
             if k + 1 < len(rest) and rest[k + 1] in _DETERMINERS:
                 return None
@@ -638,6 +665,13 @@ def _indirect_object(chunk: list[str], spec: ActionSpec) -> tuple[str, str] | No
     return None
 
 
+_GROUP_HEADS = frozenset(["people", "children", "clothes", "laundry", "everyone", "everybody"])
+_WITH_GROUP = re.compile(
+    r"(?<=\S)\s+(?:together\s+)?with\s+(everyone|everybody|all the others|the others"
+    r"|the rest of them|all of them|the whole group)\b"
+)
+
+
 def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier,
     and coordination ("the TV and the lamp", "the book, the pen and the mug")."""
@@ -647,6 +681,8 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         inner = noun_phrase(quantified.group(2), knowledge)
         single = quantified.group(1) in ("one", "any", "either")
         return replace(inner, any_one=single, plural=not single)
+    # "Mum with everyone at the table": a group joined by "with" is a coordination
+    text = _WITH_GROUP.sub(r" and \1", text)
     pieces = [p for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", text) if p]
     if len(pieces) > 1 and knowledge.canonical(text) is None:
         parts = [noun_phrase(p, knowledge) for p in pieces]
@@ -663,7 +699,7 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     words = [w for w in re.split(r"\s+", text) if w]
     other = "other" in words or "another" in words
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
-    while len(words) > 1 and words[-1] in ("back", "away"):
+    while len(words) > 1 and words[-1] in ("back", "away", "through", "across", "along", "round"):
         words = words[:-1]  # "pop it back in the cupboard": a direction, not part of the thing
     if not words:
         return NounPhrase(
@@ -706,7 +742,7 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         head=head,
         category=category,
         adjectives=adjectives,
-        plural=plural or head in ("people", "children", "clothes", "laundry"),
+        plural=plural or head in _GROUP_HEADS,
         other=other,
         near=near,
         modifiers=modifiers,

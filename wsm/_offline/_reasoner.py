@@ -38,7 +38,14 @@ from .._predicates import Effect, EntityFilter, Exists, NoConflict, OtherRequest
 from .._reasoner import Reasoner, WorldSummary
 from .._world import WorldState
 from ..taxonomy import Taxonomy, load_taxonomy
-from ._library import ActionLibrary, ActionSpec, Applicability, EvidenceSpec, PreconditionSpec
+from ._library import (
+    ActionLibrary,
+    ActionSpec,
+    Applicability,
+    EvidenceSpec,
+    PreconditionSpec,
+    RoleSpec,
+)
 from ._library import load_library as _load_library
 from ._parse import Clause, noun_phrase, parse, quantity
 from ._resolve import Referent, resolve
@@ -57,6 +64,10 @@ _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "pro
 _MAX_REQUESTS = 5
 _ROLE = re.compile(r"[a-z_]+")
 _DIGITS = re.compile(r"(-?\d+(?:\.\d+)?)\s*(.*)$")
+
+
+_UP_WORDS = frozenset(["up", "raise", "increase", "louder", "brighten", "boost"])
+_DOWN_WORDS = frozenset(["down", "lower", "decrease", "quieter", "dim", "reduce"])
 
 
 @dataclass
@@ -128,7 +139,7 @@ class OfflineReasoner(Reasoner):
             ]
             antecedents = list(dict.fromkeys([*named, *antecedents]))
         frames: list[_Frame] = []
-        clauses = _one_per_conjunct(self._paired(parsed.clauses))
+        clauses = _one_per_conjunct(self._paired(parsed.clauses), self.library)
         for index, clause in enumerate(clauses):
             frame = self._bind(index, clause, w, speaker, antecedents, excluded)
             frame.siblings = tuple(
@@ -284,11 +295,19 @@ class OfflineReasoner(Reasoner):
             if role_spec.value:
                 if np is not None:
                     frame.refs[role] = self._quantity(np.text, frame, setting, w)
+                else:
+                    self._direction(frame, setting, w)
                 continue
-            if np is None:
-                ref = self._default(role_spec.default, frame, w, speaker, antecedents)
-                if ref is None:
+            mention = (
+                self._mentioned(clause, role_spec, w, speaker) if role_spec.mentioned else None
+            )
+            if mention is not None:
+                ref = mention
+            elif np is None or role_spec.mentioned:
+                fallback = self._default(role_spec.default, frame, w, speaker, antecedents)
+                if fallback is None:
                     continue
+                ref = fallback
             else:
                 # A filler is never another role's filler ("pour the cup into the cup"), and one
                 # does not enter the place one is already in.
@@ -456,6 +475,48 @@ class OfflineReasoner(Reasoner):
                     rest = noun_phrase(m.group(1) or m.group(2), self.knowledge)
                     return replace(clause, roles={**clause.roles, role: rest}), name
         return clause, None
+
+    def _mentioned(
+        self, clause: Clause, spec: RoleSpec, w: WorldState, speaker: str
+    ) -> Referent | None:
+        """What a ``mentioned`` role's words mention: a person named in the clause, or a word of
+        one of the role's categories."""
+        text = f" {clause.text.lower()} "
+        if any(self.knowledge.is_a(c, "person") for c in spec.categories):
+            named = [
+                e
+                for e in w.entities()
+                if e.kind == "person"
+                and e.id != speaker
+                and e.name
+                and f" {e.name.lower()} " in text
+            ]
+            if len(named) == 1:
+                return Referent(named[0].label, [named[0].id], named[0].category, "found")
+            return None
+        for word in re.findall(r"[a-z][a-z'-]*", text):
+            category = self.knowledge.canonical(word)
+            if category is not None and any(
+                self.knowledge.is_a(category, c) for c in spec.categories
+            ):
+                return Referent(word, [], category=category, status="virtual")
+        return None
+
+    def _direction(self, f: _Frame, setting: str | None, w: WorldState) -> None:
+        """No value given ("turn the telly up"): the setting it changes and which way, for its
+        effect only (what others asked about the same setting)."""
+        words = set(f.clause.verb.split())
+        way = "higher" if words & _UP_WORDS else "lower" if words & _DOWN_WORDS else None
+        theme = f.refs.get("theme")
+        entity = w.entity(theme.bound) if way and theme is not None and theme.bound else None
+        if entity is None:
+            return
+        if setting is None:
+            usual = self.knowledge.default(entity.category or entity.id, "setting")
+            setting = str(usual[0]) if usual is not None else None
+        spec = self.library.settings.get(setting) if setting else None
+        if spec is not None:
+            f.params.update(setting=spec.attribute, direction=way)
 
     def _quantity(self, text: str, f: _Frame, setting: str | None, w: WorldState) -> Referent:
         """A value role: the number, and the setting it is for (named, implied by its unit, or
@@ -736,8 +797,11 @@ class OfflineReasoner(Reasoner):
         Kept on the frame: its evidence requests are rendered from the same bindings."""
         spec = pre.nearby
         assert spec is not None
-        anchor = f.refs.get(spec.to)
-        bound = anchor.bound if anchor is not None else None
+        if spec.to == "$robot":
+            bound: str | None = "robot"
+        else:
+            anchor = f.refs.get(spec.to)
+            bound = anchor.bound if anchor is not None else None
         related = {
             r.object if r.subject == bound else r.subject
             for r in w.relations()
@@ -803,6 +867,8 @@ class OfflineReasoner(Reasoner):
             if entity is None:
                 continue
             value = effect.value
+            if value == "$value" and "value" not in bindings and "direction" in bindings:
+                value = bindings["direction"]  # "turn it up": higher, whatever the number
             if isinstance(value, str) and value.startswith("$"):
                 value = bindings.get(value[1:], value)
             attribute = effect.attribute
@@ -1082,11 +1148,17 @@ def _as_violation(c: Constraint, taxonomy: Taxonomy) -> ViolatedConstraint:
     return ViolatedConstraint(constraint=c, type=taxonomy.type_of(c.family), evidence=())
 
 
-def _one_per_conjunct(clauses: Sequence[Clause]) -> list[Clause]:
-    """ "Turn off the TV and the lamp" is two commands, each checked (and reported) on its own."""
+def _one_per_conjunct(clauses: Sequence[Clause], library: ActionLibrary) -> list[Clause]:
+    """ "Turn off the TV and the lamp" is two commands, each checked (and reported) on its own;
+    a role that takes a group as one (``plural_ok``: "a photo of Mum and Dad") stays whole."""
     out: list[Clause] = []
     for clause in clauses:
         role = next((r for r, np in clause.roles.items() if np.conjuncts), None)
+        spec = library.actions.get(clause.action)
+        whole = spec is not None and role is not None and role in spec.roles
+        if whole and role is not None and spec is not None and spec.roles[role].plural_ok:
+            out.append(clause)
+            continue
         if role is None:
             out.append(clause)
             continue

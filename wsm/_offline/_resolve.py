@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field, replace
 
 from .._constraints import matching_entities
@@ -44,6 +45,29 @@ class Referent:
         return self.ids[0] if len(self.ids) == 1 else None
 
 
+_KIN_NAME = re.compile(r"^(.+?)'s\s+(\w+)$")
+
+
+def _kin_of_speaker(
+    np: NounPhrase, world: WorldState, knowledge: Knowledge, speaker: str
+) -> Referent | None:
+    """ "Mum" said by someone known as "Mrs Bell's daughter": Mrs Bell. The speaker's name
+    says whose relative they are; ``kinship`` says which words name that person back."""
+    words = knowledge.kinship.get(np.head) if not np.plural and np.category else None
+    me = world.entity(speaker) if words else None
+    m = _KIN_NAME.match(me.name.strip().lower()) if me is not None and me.name else None
+    if words is None or m is None or m.group(2) not in words:
+        return None
+    ids = [
+        e.id
+        for e in world.entities()
+        if e.id != speaker and e.name and e.name.strip().lower() == m.group(1)
+    ]
+    if len(ids) != 1:
+        return None
+    return Referent(np.text, ids, np.category, "found")
+
+
 def resolve(
     np: NounPhrase,
     world: WorldState,
@@ -81,6 +105,9 @@ def resolve(
                 return part  # clarify the part that fails, by its own words
         ids = list(dict.fromkeys(i for part in parts for i in part.ids))
         return Referent(np.text, ids, status="found", plural=True)
+    kin = _kin_of_speaker(np, world, knowledge, speaker)
+    if kin is not None:
+        return kin
     view = KnowledgeView(world, knowledge)
     if np.pronoun == "one" and not np.other and np.near is not None:
         return _one_near(np, world, knowledge, speaker, antecedents, excluded)
