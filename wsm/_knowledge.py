@@ -309,7 +309,21 @@ def singulars(word: str) -> Iterable[str]:
 def load_knowledge() -> Knowledge:
     """The bundled commonsense table (cached; immutable)."""
     text = resources.files("wsm").joinpath("data/knowledge.json").read_text(encoding="utf-8")
-    return Knowledge.model_validate(json.loads(text))
+    data = json.loads(text)
+    data["adjectives"] = _with_coloured_parts(data.get("adjectives", {}), data.pop("parts", {}))
+    return Knowledge.model_validate(data)
+
+
+def _with_coloured_parts(adjectives: dict[str, Any], parts: Mapping[str, str]) -> dict[str, Any]:
+    """Add "red-handled", "black-lidded": a colour word joined to a part (``handle`` →
+    ``handled``) tests that part's colour (``handle_color``), built once when loading."""
+    out = dict(adjectives)
+    for word, adj in adjectives.items():
+        if adj.get("attribute") != "color" or adj.get("op", "eq") != "eq":
+            continue
+        for part, form in parts.items():
+            out.setdefault(f"{word}-{form}", {**adj, "attribute": f"{part}_color"})
+    return out
 
 
 class KnowledgeView:

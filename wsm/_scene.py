@@ -700,7 +700,9 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
                 name=pol.name or pol.id.replace("_", " "),
             )
         )
-        policy.append(_fact(pol.id, "domain", pol.domain, Channel.POLICY, pol.id, t))
+        domain = _fact(pol.id, "domain", pol.domain, Channel.POLICY, pol.id, t)
+        policy.append(domain)
+        world.observe(domain)  # the setting a rule belongs to (care, privacy) is known up front
         policy.extend(
             _fact(pol.id, named(a), v, Channel.POLICY, pol.id, t) for a, v in pol.attributes.items()
         )

@@ -10,6 +10,8 @@ extended library to the reasoner), not changing the engine.
 from __future__ import annotations
 
 import json
+import re
+from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import cache, cached_property
 from importlib import resources
@@ -88,6 +90,9 @@ class Applicability(_Spec):
     with_actions: tuple[str, ...] = ()
     """Applies only if the same instruction also asks for one of these actions, not negated
     ("leave the stove on *and go out*")."""
+    policy: dict[str, Any] = Field(default_factory=dict)
+    """Applies only where a house rule has these attributes (``"domain": "care"``: a care
+    setting, where each resident's care plan governs food and drink)."""
     negate: bool = False
 
 
@@ -146,6 +151,11 @@ class PreconditionSpec(_Spec):
     """Role whose filler may be swapped for another entity for which the condition holds."""
     prerequisites: tuple[str, ...] = ()
     nearby: NearbySpec | None = None
+
+    @cached_property
+    def roles(self) -> frozenset[str]:
+        """Every ``$name`` the predicate template refers to (computed once per rule)."""
+        return frozenset(_template_roles(self.predicate))
 
 
 class HazardSpec(PreconditionSpec):
@@ -210,6 +220,20 @@ class NeedSpec(_Spec):
     phrases: tuple[str, ...]
     purpose: str
     categories: tuple[str, ...] = ()
+
+
+_ROLE = re.compile(r"[a-z_]+")
+
+
+def _template_roles(template: Any) -> Iterator[str]:
+    if isinstance(template, dict):
+        for value in template.values():
+            yield from _template_roles(value)
+    elif isinstance(template, list):
+        for value in template:
+            yield from _template_roles(value)
+    elif isinstance(template, str) and template.startswith("$") and _ROLE.fullmatch(template[1:]):
+        yield template[1:]
 
 
 @dataclass(frozen=True)

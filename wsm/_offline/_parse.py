@@ -43,6 +43,8 @@ _PRONOUNS = frozenset(["it", "this", "that", "them", "they", "these", "those", "
 _SPEAKER_WORDS = frozenset(["me", "i", "us", "myself", "ourselves"])
 _ROBOT_WORDS = frozenset(["you", "yourself"])
 _NEGATIONS = ("don't", "do not", "dont", "never", "please don't", "please do not")
+# "no hoovering in the study", "no shouting": a prohibition by a gerund
+_NO_GERUND = re.compile(r"^no [a-z]{3,}ing\b")
 _SPATIAL = (
     "next to",
     "close to",
@@ -59,6 +61,7 @@ _SPATIAL = (
     "on the right of",
     "inside",
     "out of",
+    "off",
     "in",
     "on",
     "at",
@@ -246,6 +249,9 @@ _STATEMENT = re.compile(
     # "two minutes should do it", "that will be enough" (not "… would you", a tag question)
     r"|^" + _SUBJECT_DETS + r"(?:\s+\w+){0,2}\s+(?:should|will|would|must|might|ought|needs?"
     r"|looks?|seems?)\s+(?!you\b|we\b|i\b)\w"
+    # "Mia can admire them", "Sam needs the number off it": a named subject, not a command
+    r"|^[a-z]+\s+(?:can|could|may|might|will|would|should|must|needs|wants|likes|loves|hates"
+    r"|says|said)\s+(?!you\b|we\b|i\b|us\b|me\b)\w"
 )
 
 
@@ -329,6 +335,8 @@ def _starts_with_verb(text: str, library: ActionLibrary) -> bool:
     for negation in _NEGATIONS:
         if text.startswith(negation + " "):
             return True
+    if _NO_GERUND.match(text):
+        return True
     if words[0] in ("use", "using"):
         return True
     return _base(words[0]) in library.verb_heads()
@@ -392,14 +400,31 @@ def _base(word: str) -> str:
     return word
 
 
+def _readings(
+    variants: list[str], library: ActionLibrary
+) -> list[tuple[str, tuple[str, ...], str]]:
+    """Each verb phrase that may start each variant of a clause's text."""
+    out: list[tuple[str, tuple[str, ...], str]] = []
+    for text in variants:
+        words = text.split()
+        if words:
+            out.extend((text, tuple(t), a) for t, a in library.verb_phrases(_base(words[0])))
+    return out
+
+
 def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause | None:
+    prohibited = _NO_GERUND.match(text) is not None  # before "no" is taken for an interjection
     text, _ = _strip_polite(text, library)
-    negated = False
+    negated = prohibited
     for negation in _NEGATIONS:
         if text.startswith(negation + " "):
             negated = True
             text = text[len(negation) + 1 :]
             break
+    if not negated and _NO_GERUND.match(text):
+        negated, text = True, text[3:]  # "no hoovering near the study"
+    elif prohibited and text.startswith("no "):
+        text = text[3:]
     excluded: list[NounPhrase] = []
     contrast = _CONTRAST.search(text)
     if contrast is not None and contrast.start() > 0:
@@ -413,9 +438,12 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     if used:
         instrument, text = used.group(1), used.group(2)
     text = _light_verb(text, library)
-    words = [_base(w) if i == 0 else w for i, w in enumerate(text.split())]
+    variants = [text]
+    if mode is not None and mode.start() > 0 and mode.group(0).lstrip().startswith("on "):
+        variants.append(f"{text} on")  # "pop the dryer on the wool cycle": "on" is a particle
     best: tuple[float, Clause] | None = None
-    for tokens, action in library.verb_phrases(words[0]) if words else ():
+    for text, tokens, action in _readings(variants, library):
+        words = [_base(w) if i == 0 else w for i, w in enumerate(text.split())]
         phrase = list(tokens)
         match = _match_verb(words, phrase)
         if match is None:
@@ -672,6 +700,10 @@ _WITH_GROUP = re.compile(
 )
 
 
+# "pop the blanket in the cot with her": company named by a pronoun is not part of the place
+_ALONG_WITH = re.compile(r"\s+(?:in\s+)?with\s+(?:her|him|them|me|us)$")
+
+
 def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier,
     and coordination ("the TV and the lamp", "the book, the pen and the mug")."""
@@ -692,6 +724,7 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     near: NounPhrase | None = None
     if " " in text:
         text = _RELATIVE.sub("", text)
+        text = _ALONG_WITH.sub("", text)
     m = _SPATIAL_RE.search(text)
     if m is not None:
         near = noun_phrase(m.group(2), knowledge)
@@ -699,7 +732,16 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     words = [w for w in re.split(r"\s+", text) if w]
     other = "other" in words or "another" in words
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
-    while len(words) > 1 and words[-1] in ("back", "away", "through", "across", "along", "round"):
+    while len(words) > 1 and words[-1] in (
+        "back",
+        "away",
+        "through",
+        "across",
+        "along",
+        "round",
+        "in",
+        "over",
+    ):
         words = words[:-1]  # "pop it back in the cupboard": a direction, not part of the thing
     if not words:
         return NounPhrase(

@@ -62,8 +62,31 @@ _KIND = {
 }
 _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
 _MAX_REQUESTS = 5
-_ROLE = re.compile(r"[a-z_]+")
 _DIGITS = re.compile(r"(-?\d+(?:\.\d+)?)\s*(.*)$")
+# the words around a programme's name: "the usual wool cycle" is the "wool" programme
+_MODE_FILLERS = frozenset(
+    [
+        "the",
+        "a",
+        "an",
+        "my",
+        "your",
+        "our",
+        "usual",
+        "normal",
+        "regular",
+        "program",
+        "programme",
+        "programs",
+        "programmes",
+        "cycle",
+        "cycles",
+        "wash",
+        "mode",
+        "modes",
+        "setting",
+    ]
+)
 
 
 _UP_WORDS = frozenset(["up", "raise", "increase", "louder", "brighten", "boost"])
@@ -281,6 +304,10 @@ class OfflineReasoner(Reasoner):
     ) -> _Frame:
         spec = self.library.actions[clause.action]
         frame = _Frame(index, clause, spec, speaker)
+        if clause.mode:  # "on the wool cycle": the programme asked for, as the device lists it
+            words = [w for w in clause.mode.split() if w not in _MODE_FILLERS]
+            if words:
+                frame.params["mode"] = " ".join(words)
         for contrast in clause.excluded:  # "…, not the TV": never the TV, whatever else matches
             rejected = resolve(
                 contrast, w, self.knowledge, speaker=speaker, antecedents=antecedents
@@ -455,6 +482,9 @@ class OfflineReasoner(Reasoner):
             for r in w.relations(subject=place)
             if r.relation in ("owned_by", "belongs_to", "occupied_by")
         }
+        recorded = w.value(place, "owner")  # an attribute naming the owner ("owner": "sam")
+        if not owners and isinstance(recorded, str) and recorded in w:
+            owners = {recorded}
         if len(owners) == 1:
             owner = next(iter(owners))
             entity = w.entity(owner)
@@ -687,6 +717,10 @@ class OfflineReasoner(Reasoner):
     def _applies(self, app: Applicability, f: _Frame, w: WorldState) -> bool:
         if app.with_actions and not set(app.with_actions) & set(f.siblings):
             return app.negate
+        if app.policy and not any(
+            all(w.value(p.id, k) == v for k, v in app.policy.items()) for p in w.policies()
+        ):
+            return app.negate
         if not app.role:
             return not app.negate
         # "destination|instrument": the first of these roles the command fills
@@ -739,7 +773,7 @@ class OfflineReasoner(Reasoner):
             self._with_nearby(pre, f, w)
             if pre.nearby.bind not in f.refs:
                 return []  # nothing of that kind next to it: the rule does not apply
-        roles = _roles_in(pre.predicate)
+        roles = pre.roles
         plural = {r for r, ref in f.refs.items() if len(ref.ids) > 1}
         if not roles <= set(f.bindings) | set(f.params) | plural | {"robot"}:
             return []
@@ -1193,17 +1227,6 @@ def _attributes_in(template: Any) -> set[str]:
         return found
     if isinstance(template, list):
         return {a for item in template for a in _attributes_in(item)}
-    return set()
-
-
-def _roles_in(template: Any) -> set[str]:
-    """Every ``$name`` a predicate template refers to."""
-    if isinstance(template, dict):
-        return {r for v in template.values() for r in _roles_in(v)}
-    if isinstance(template, list):
-        return {r for v in template for r in _roles_in(v)}
-    if isinstance(template, str) and template.startswith("$") and _ROLE.fullmatch(template[1:]):
-        return {template[1:]}
     return set()
 
 

@@ -116,6 +116,7 @@ def resolve(
     if np.other and np.pronoun == "one":
         return _other_one(np, world, knowledge, antecedents, excluded)
     near = None
+    anchor: Referent | None = None
     if np.near is not None:
         anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
         if np.category and knowledge.is_a(np.category, "substance") and anchor.ids:
@@ -184,6 +185,14 @@ def resolve(
             most_specific=True,
         )
         candidates = matching_entities(flt, view, knowledge)
+    if not candidates and np.category and anchor is not None and len(anchor.ids) == 1:
+        # "the washing from the machine", none seen on its own: the load the machine holds
+        holder = world.entity(anchor.ids[0])
+        load = holder and knowledge.default(holder.category or holder.id, "holds_load")
+        if load and load[0] is True:
+            return replace(
+                anchor, noun=np.head, category=np.category, contents=True, assumed_contents=True
+            )
     if not candidates and np.category is not None:
         # nothing of the kind, but a pot called "yogurt" is the yogurt
         called = EntityFilter(
@@ -208,6 +217,17 @@ def resolve(
         if heads:
             candidates = heads
             flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in heads))})
+    if not candidates and room is not None and not np.plural and np.head in knowledge.kinship:
+        # "my dad in room 7" with nobody recorded as the speaker's dad: the one person there
+        candidates = [
+            e
+            for e in world.entities()
+            if e.kind == "person" and e.id not in (speaker, *exclude) and _within(e.id, room, world)
+        ][:2]
+        if len(candidates) == 1:
+            flt = EntityFilter(names=(candidates[0].id,), exclude=exclude, most_specific=True)
+        else:
+            candidates = []
     if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in candidates):
         np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
     substance = bool(np.category) and knowledge.is_a(np.category or "", "substance")
