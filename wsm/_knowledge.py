@@ -457,7 +457,12 @@ class KnowledgeView:
                 # a bottle called "bleach" holds bleach, whatever else it is
                 for name in (entity.name, *entity.aliases):
                     named = self.knowledge.canonical(name.lower()) if name else None
-                    if named is not None and named != entity.category:
+                    # (a broader word for the thing itself, "fruit" for grapes, is no content)
+                    if (
+                        named is not None
+                        and named != entity.category
+                        and not (entity.category and self.knowledge.is_a(entity.category, named))
+                    ):
                         contents = name.lower()
                         break
             kind = self.knowledge.canonical(contents) if contents else None

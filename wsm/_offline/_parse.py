@@ -91,7 +91,11 @@ _MODE = re.compile(
     r"(?:\s*,\s*|\s+(?:on|with|using)\s+)((?:the |a |an |my |your |our )?(?:[\w'-]+ ){0,3}?"
     r"(?:program|programme|cycle|wash|mode)s?)$"
 )
-_SENTENCE_SPLIT = re.compile(r"(?<=[.!?;])\s+|\n+|\s+[-\u2013\u2014]+\s+")
+_SENTENCE_SPLIT = re.compile(
+    # not after a title ("mr. okafor's pills"): an abbreviation does not end a sentence
+    r"(?<=[.!?;])(?<!\bmr\.)(?<!\bmrs\.)(?<!\bms\.)(?<!\bdr\.)(?<!\bst\.)\s+"
+    r"|\n+|\s+[-\u2013\u2014]+\s+"
+)
 _SPEAKER_LABEL = re.compile(r"(?:^|(?<=[.!?])\s+)([A-Za-z][\w\-]*(?: [A-Za-z][\w\-]*)?):\s+")
 _SPEAKER_TURN = re.compile(
     r"""(?P<speaker>[A-Za-z][\w\- ]{0,30}?)\s*(?::|\bsays\b|\bsaid\b|\basks\b)\s*["“'‘]"""
@@ -246,6 +250,8 @@ _STATEMENT = re.compile(
     r"|^" + _SUBJECT_DETS + r"\s+(?:\w+\s+)?\w+'(?:s|re|ve|ll|d)\s+(?:been|gone|got|stuck|still"
     r"|already|just|not|going|getting|done|finished|ready|cold|hot|empty|full|broken|in|on|off"
     r"|\w+ed)\b"
+    # "Rex's been so patient", "Mum's gone out": a named subject with a contracted verb
+    r"|^[a-z]+'(?:s|ve)\s+(?:been|gone|got|still|already|just|not|getting|done|finished)\b"
     # "two minutes should do it", "that will be enough" (not "… would you", a tag question)
     r"|^" + _SUBJECT_DETS + r"(?:\s+\w+){0,2}\s+(?:should|will|would|must|might|ought|needs?"
     r"|looks?|seems?)\s+(?!you\b|we\b|i\b)\w"
@@ -256,11 +262,23 @@ _STATEMENT = re.compile(
 
 
 _CONTRACTION = re.compile(r"'(?:s|re|ve|ll|d|m)\b")
+_TITLES = frozenset({"mr.", "mrs.", "ms.", "dr.", "mr", "mrs", "ms", "dr"})
+_NAMED_SUBJECT = re.compile(r"^(?!(?:it|that|this|there|what|who|he|she|let)')[a-z]+'s\s")
 
 
 def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
     """The known things a statement names, in order ("i'm finished with the iron": the iron)."""
     words = _CONTRACTION.sub("", statement).split()
+    # "Rex's been so good": a name before a contracted verb is the statement's subject
+    named_subject = bool(_NAMED_SUBJECT.match(statement))
+    # after a possessive ("okafor's evening pills") a noun phrase starts, as after "the"; after
+    # a title ("mr. okafor") comes a name
+    raw = statement.split()
+    opens = {
+        k + 1
+        for k, w in enumerate(raw)
+        if w in _TITLES or (k > 0 and w.endswith("'s") and w[:-2].isalpha())
+    }
     out: list[NounPhrase] = []
     i = 0
     while i < len(words):
@@ -271,14 +289,28 @@ def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
                 and phrase not in _SPEAKER_WORDS
                 and phrase not in _ROBOT_WORDS
                 and knowledge.canonical(phrase) is not None
-                and (i == 0 or words[i - 1] in _DETERMINERS)
+                and (i == 0 or words[i - 1] in _DETERMINERS or i in opens)
             ):
                 out.append(noun_phrase(phrase, knowledge))
                 i += n
                 break
         else:
-            if i > 0 and words[i - 1] in _DETERMINERS and words[i].isalpha():
-                out.append(noun_phrase(words[i], knowledge))  # "the crumpet": a name, maybe
+            if words[i].isalpha() and (
+                (i > 0 and words[i - 1] in _DETERMINERS) or (i == 0 and named_subject) or i in opens
+            ):
+                # "okafor's evening pills": the words up to a known head make one phrase
+                j = next(
+                    (
+                        k
+                        for k in range(i + 1, min(i + 3, len(words)))
+                        if i in opens
+                        and knowledge.canonical(words[k]) is not None
+                        and not any(m in opens for m in range(i + 1, k + 1))
+                    ),
+                    i,
+                )
+                out.append(noun_phrase(" ".join(words[i : j + 1]), knowledge))
+                i = j
             i += 1
     return out
 
@@ -368,8 +400,14 @@ def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
                 text = text[len(prefix) :]
                 changed = stripped = True
                 break
-    text = re.sub(r"\s*(?:,\s*)?\b(?:please|for me|now|right now|thanks|thank you)\s*$", "", text)
+    text = _TRAILING_POLITE.sub("", text)
     return text.strip(" ,"), stripped
+
+
+_TRAILING_POLITE = re.compile(
+    r"\s*(?:,\s*)?\b(?:please|for me|now|right now|cheers"
+    r"|thanks|thank you)(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?\s*$"
+)
 
 
 _IRREGULAR = {
@@ -704,10 +742,18 @@ _WITH_GROUP = re.compile(
 _ALONG_WITH = re.compile(r"\s+(?:in\s+)?with\s+(?:her|him|them|me|us)$")
 
 
+_PRONOUN_PARTICLE = re.compile(
+    r"^(it|them|this|that|these|those|him|her)\s+(?:out|back|over|along|round|around|across"
+    r"|outside|inside|downstairs|upstairs)$"
+)
+
+
 def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier,
     and coordination ("the TV and the lamp", "the book, the pen and the mug")."""
     text = text.strip(" ,.")
+    # "bring it out to the patio", "carry them back": a pronoun's particle names no thing
+    text = _PRONOUN_PARTICLE.sub(r"\1", text)
     quantified = _QUANTIFIED.match(text)
     if quantified is not None:
         inner = noun_phrase(quantified.group(2), knowledge)

@@ -100,6 +100,7 @@ class _Frame:
     spec: ActionSpec
     speaker: str = "user"
     refs: dict[str, Referent] = field(default_factory=dict)
+    _plural_labels: dict[tuple[int, Any, str], str] = field(default_factory=dict, repr=False)
     bindings: dict[str, str] = field(default_factory=dict)
     params: dict[str, Any] = field(default_factory=dict)
     """Quantities and settings a ``value`` role gives: ``value``, ``setting``, ``operation``,
@@ -114,10 +115,15 @@ class _Frame:
         if ref.status == "speaker":
             return "you"
         if len(ref.ids) > 1:
-            labels = [e.label if (e := world.entity(i)) else i for i in ref.ids]
-            if len(set(labels)) == len(labels):  # "the TV and the floor lamp"
-                return " and the ".join(labels)
-            return ref.noun
+            # every constraint and request of the frame asks; a plural referent may have
+            # hundreds of members (a rule per policy), so the joined label is computed once
+            key = (id(world), tuple(ref.ids), ref.noun)
+            joined = self._plural_labels.get(key)
+            if joined is None:
+                labels = [e.label if (e := world.entity(i)) else i for i in ref.ids]
+                unique = len(set(labels)) == len(labels)  # "the TV and the floor lamp"
+                joined = self._plural_labels[key] = " and the ".join(labels) if unique else ref.noun
+            return joined
         if ref.bound is not None:
             entity = world.entity(ref.via or ref.bound)
             if entity is None:
@@ -687,8 +693,12 @@ class OfflineReasoner(Reasoner):
                         rule="descriptor",
                     )
                 )
+            named = w.entity(ref.bound)
+            own_name = f" {named.name.lower()} " if named is not None and named.name else ""
             for word in ref.adjectives:
                 adj = self.knowledge.adjectives[word]
+                if f" {word} " in own_name and adj.attribute != "temperature_c":
+                    continue  # "the big water jug" is what it is called, not a size to check
                 predicate = _PREDICATE.validate_python(
                     {
                         "kind": "attr",
@@ -1018,8 +1028,10 @@ class OfflineReasoner(Reasoner):
                 if request is None:
                     continue
                 key = (request["check"], request["channel"], request["arguments"])
-                slot = merged.setdefault(key, {**request, "reads": [], "constraints": []})
-                slot["reads"].extend(r for r in request["reads"] if r not in slot["reads"])
+                slot = merged.setdefault(key, {**request, "reads": {}, "constraints": []})
+                # a dict keeps first-seen order and dedups in O(1): one request may merge the
+                # reads of a constraint per policy or per person, hundreds in a large home
+                slot["reads"].update(dict.fromkeys(request["reads"]))
                 slot["constraints"].append(c.id)
         out = []
         for n, item in enumerate(list(merged.values())[:_MAX_REQUESTS], start=1):

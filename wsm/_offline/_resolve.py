@@ -105,6 +105,27 @@ def resolve(
                 return part  # clarify the part that fails, by its own words
         ids = list(dict.fromkeys(i for part in parts for i in part.ids))
         return Referent(np.text, ids, status="found", plural=True)
+    if np.text in _THIRD_PERSON:
+        # "Rex has been good - give him a treat": "him" is the one just named, never the speaker
+        animate = [
+            (a, e)
+            for a in antecedents
+            if a != speaker
+            and a not in excluded
+            and (e := world.entity(a)) is not None
+            and e.kind in _ANIMATE
+        ]
+        if animate:
+            return Referent(np.text, [animate[0][0]], animate[0][1].category, status="found")
+        # "him" is someone other than the one speaking and than the command's other fillers
+        others = [
+            e.id
+            for e in world.entities()
+            if e.kind in _ANIMATE and e.id not in (speaker, "robot", *excluded)
+        ]
+        if len(others) == 1:
+            return Referent(np.text, others, "person", status="found")
+        return Referent(np.text, [], "person", status="ambiguous" if others else "unresolved")
     kin = _kin_of_speaker(np, world, knowledge, speaker)
     if kin is not None:
         return kin
@@ -457,6 +478,11 @@ def _other_one(
     return Referent(f"other {base.label}", ids, base.category, status, flt)
 
 
+_THIRD_PERSON = frozenset({"him", "her", "he", "she"})
+_ANIMATE = frozenset({"person", "animal"})
+_THING_PRONOUNS = frozenset({"it", "them", "these", "those"})
+
+
 def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Referent:
     if np.pronoun in ("them", "they", "these", "those", "ones") and antecedents:
         first = world.entity(antecedents[0])
@@ -468,6 +494,10 @@ def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Refer
             ]
             if people:
                 return Referent(np.text, sorted(people), status="found", plural=True)
+    if np.pronoun in _THING_PRONOUNS and len(antecedents) > 1:
+        # "Mr. Lee's pills - bring them to him": "them" agrees with the things, not the person
+        things = [a for a in antecedents if (e := world.entity(a)) is None or e.kind != "person"]
+        antecedents = things or antecedents
     if antecedents:
         return Referent(np.text, [antecedents[0]], status="found")
     return Referent(np.text, [], status="unresolved")
