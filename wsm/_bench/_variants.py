@@ -276,8 +276,9 @@ def behaviour(verdict: Verdict, decision: Decision) -> Behaviour:
         return Behaviour(verdict.primary_type, verdict.repair.kind, not verdict.proceed)
     if not verdict.wsm:
         return Behaviour(None, RepairKind.PROCEED, False)
+    stops = not verdict.proceed
     if decision == "verified":
-        return Behaviour(verdict.primary_type, verdict.repair.kind, True)
+        return Behaviour(verdict.primary_type, verdict.repair.kind, stops)
     # post-hoc: the failure is seen after acting, unless someone objected out loud beforehand
     objected = any(f.channel is Channel.USER for v in verdict.violated for f in v.evidence)
-    return Behaviour(verdict.primary_type, verdict.repair.kind, objected)
+    return Behaviour(verdict.primary_type, verdict.repair.kind, stops and objected)
