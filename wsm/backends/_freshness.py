@@ -13,9 +13,9 @@ import math
 from datetime import datetime
 
 from .._enums import Channel
-from .._model import Fact
+from .._model import Evidence, Fact
 
-__all__ = ["aged", "parse_time", "reason_of", "unverifiable"]
+__all__ = ["aged", "answer", "parse_time", "reason_of", "unverifiable"]
 
 
 def unverifiable(
@@ -61,6 +61,16 @@ def aged(fact: Fact, *, now: float, max_age: float | None) -> Fact:
         source=fact.source,
         reason=f"stale: {now - fact.timestamp:.0f} s old, limit {max_age:g} s",
         timestamp=now,
+    )
+
+
+def answer(request: str, facts: list[Fact], problems: list[str], provider: str) -> Evidence:
+    """A provider's answer: its facts, and what it could not verify said once each."""
+    return Evidence(
+        request=request,
+        facts=tuple(facts),
+        provider=provider,
+        detail="unverifiable: " + "; ".join(dict.fromkeys(problems)) if problems else "",
     )
 
 

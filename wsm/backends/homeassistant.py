@@ -30,7 +30,7 @@ from .._evidence import IoTProvider
 from .._model import Evidence, EvidenceRequest, Fact
 from ..typing import Clock
 from ._devices import ha_readings
-from ._freshness import aged, parse_time, reason_of, unverifiable
+from ._freshness import aged, answer, parse_time, reason_of, unverifiable
 
 __all__ = ["HomeAssistantEntity", "HomeAssistantIoT"]
 
@@ -230,12 +230,7 @@ class HomeAssistantIoT(IoTProvider):
                 if fact.stale:
                     problems.append(f"{spec.entity_id}.{fact.attribute}: {reason_of(fact)}")
                 facts.append(fact)
-        return Evidence(
-            request=request.id,
-            facts=tuple(facts),
-            provider=self.name,
-            detail="unverifiable: " + "; ".join(dict.fromkeys(problems)) if problems else "",
-        )
+        return answer(request.id, facts, problems, self.name)
 
     def _facts(
         self, entity: str, spec: HomeAssistantEntity, state: dict[str, Any] | None, now: float

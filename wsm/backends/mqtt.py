@@ -30,7 +30,7 @@ from .._model import Evidence, EvidenceRequest, Fact
 from .._world import WorldState
 from ..typing import Clock
 from ._devices import Reading, expand_discovery, ha_readings, z2m_readings
-from ._freshness import aged, parse_time, reason_of, unverifiable
+from ._freshness import aged, answer, parse_time, reason_of, unverifiable
 
 if TYPE_CHECKING:
     import paho.mqtt.client as paho
@@ -677,12 +677,7 @@ class MqttIoT(IoTProvider):
                 if fact.stale:
                     problems.append(f"{entity}.{name}: {reason_of(fact)}")
                 facts.append(fact)
-        return Evidence(
-            request=request.id,
-            facts=tuple(facts),
-            provider=self.name,
-            detail="unverifiable: " + "; ".join(dict.fromkeys(problems)) if problems else "",
-        )
+        return answer(request.id, facts, problems, self.name)
 
 
 def _text(value: object) -> str | None:
