@@ -150,17 +150,8 @@ class LLMReasoner(Reasoner):
         world: WorldSummary,
         started: float,
     ) -> Hypothesis:
-        if self.config.on_failure == "fail_closed":
-            raise ReasonerError(f"{exc}; failing closed ({exc.call.describe()})") from exc
+        steps = self._fallback_steps(exc, started)
         own = self.offline.hypothesize(instruction, context, world)
-        steps = (
-            _step(exc.call),
-            TraceStep(
-                step="llm",
-                detail=f"{exc}; {_FELL_BACK}",
-                elapsed_ms=(time.perf_counter() - started) * 1e3,
-            ),
-        )
         return own.model_copy(update={"trace": (*own.trace, *steps)})
 
     # ------------------------------------------------------------------ Stage II
@@ -230,10 +221,16 @@ class LLMReasoner(Reasoner):
         world: WorldSummary,
         started: float,
     ) -> Revision:
+        steps = self._fallback_steps(exc, started)
+        own = self.offline.revise(hypothesis, evidence, world)
+        return own.model_copy(update={"trace": (*own.trace, *steps)})
+
+    def _fallback_steps(self, exc: ModelCallError, started: float) -> tuple[TraceStep, ...]:
+        """The trace of a model call that ran out of attempts, when the offline reasoner takes
+        over; raises instead when the configuration says to fail closed."""
         if self.config.on_failure == "fail_closed":
             raise ReasonerError(f"{exc}; failing closed ({exc.call.describe()})") from exc
-        own = self.offline.revise(hypothesis, evidence, world)
-        steps = (
+        return (
             _step(exc.call),
             TraceStep(
                 step="llm",
@@ -241,7 +238,6 @@ class LLMReasoner(Reasoner):
                 elapsed_ms=(time.perf_counter() - started) * 1e3,
             ),
         )
-        return own.model_copy(update={"trace": (*own.trace, *steps)})
 
 
 def _fell_back(hypothesis: Hypothesis) -> bool:
