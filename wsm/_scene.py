@@ -417,16 +417,21 @@ def _id_problems(scene: Scene) -> Iterator[str]:
             seen[item.id] = where
 
 
-def _value_problems(scene: Scene) -> Iterator[str]:
-    tables: list[tuple[str, dict[str, Any]]] = [("execution", scene.execution)]
+def _tables(scene: Scene) -> Iterator[tuple[str, str, dict[str, Any]]]:
+    """``(where, entity, table)`` for every attribute table the scene states, in document order
+    (execution first: it is the robot's)."""
+    yield "execution", ROBOT_ID, scene.execution
     for where, item in _members(scene):
         if isinstance(item, SceneDevice):
-            tables.append((f"{where}.state", item.state))
+            yield f"{where}.state", item.id, item.state
         else:
-            tables.append((f"{where}.attributes", item.attributes))
+            yield f"{where}.attributes", item.id, item.attributes
         if isinstance(item, SceneObject):
-            tables.append((f"{where}.latent", item.latent))
-    for where, table in tables:
+            yield f"{where}.latent", item.id, item.latent
+
+
+def _value_problems(scene: Scene) -> Iterator[str]:
+    for where, _, table in _tables(scene):
         for attribute, value in table.items():
             if not attribute.strip():
                 yield f"{where}: attribute names must not be blank"
@@ -492,15 +497,9 @@ def _perturbation_problems(scene: Scene) -> Iterator[str]:
 
 def attribute_sites(scene: Scene) -> Iterator[tuple[str, str]]:
     """``(entity, attribute)`` for every value the scene states."""
-    for _, item in _members(scene):
-        table = item.state if isinstance(item, SceneDevice) else item.attributes
+    for _, entity, table in _tables(scene):
         for attribute in table:
-            yield item.id, attribute
-        if isinstance(item, SceneObject):
-            for attribute in item.latent:
-                yield item.id, attribute
-    for attribute in scene.execution:
-        yield ROBOT_ID, attribute
+            yield entity, attribute
     for record in scene.records:
         yield record.entity, record.attribute
 
