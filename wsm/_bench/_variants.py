@@ -14,6 +14,7 @@ import fnmatch
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 from importlib import resources
 from typing import Any, Literal
 
@@ -143,17 +144,17 @@ def variant_named(name: str) -> Variant:
 # --------------------------------------------------------------------------- what is given
 
 
+@cache
 def _grounding_table() -> dict[str, Any]:
+    """The attribute classes of the grounding ablations (read on first use, not at import)."""
     text = resources.files("wsm").joinpath("data/grounding.json").read_text(encoding="utf-8")
     table: dict[str, Any] = json.loads(text)
     return table
 
 
-_GROUNDING = _grounding_table()
-
-
 def _relative(attribute: str) -> bool:
-    return any(fnmatch.fnmatch(attribute, p) for p in _GROUNDING["relative_attribute_patterns"])
+    patterns = _grounding_table()["relative_attribute_patterns"]
+    return any(fnmatch.fnmatch(attribute, p) for p in patterns)
 
 
 def withhold(document: dict[str, Any], withheld: frozenset[Withheld]) -> dict[str, Any]:
@@ -161,7 +162,7 @@ def withhold(document: dict[str, Any], withheld: frozenset[Withheld]) -> dict[st
     if not withheld:
         return document
     doc = copy.deepcopy(document)
-    ignored = set(_GROUNDING["ignored_attributes"])
+    ignored = set(_grounding_table()["ignored_attributes"])
     objects = [o for o in doc.get("objects", []) if isinstance(o, dict)]
     ids = {o["id"] for o in objects}
     for obj in objects:
