@@ -27,12 +27,13 @@ from ..taxonomy import load_taxonomy
 
 __all__ = [
     "ABLATIONS",
-    "BASELINES",
     "VARIANTS",
     "Behaviour",
     "FamilyFilter",
     "Variant",
     "behaviour",
+    "restrict_providers",
+    "restrict_world",
     "variant_named",
     "withhold",
 ]
@@ -102,8 +103,6 @@ VARIANTS: tuple[Variant, ...] = (
     ),
 )
 """The paper's variant table: the full system, its no-IoT ablation and four baselines."""
-
-BASELINES = tuple(v.name for v in VARIANTS if v.name != "full")
 
 ABLATIONS: tuple[Variant, ...] = (
     Variant(
