@@ -12,22 +12,14 @@ from __future__ import annotations
 
 from typing import Any
 
+from _scenario import check_scene as _check
+
 import wsm
 from wsm._offline._parse import parse
-
-T0 = 1718010000  # 2024-06-10 09:00 UTC
 
 LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
 ME = {"id": "me", "role": "resident", "located_in": "room"}
 ROOM = {"id": "room", "category": "kitchen"}
-
-
-def _check(instruction: str, **parts: Any) -> wsm.Verdict:
-    doc: dict[str, Any] = {"wsm_scene": 1, "instruction": instruction, "time": T0}
-    doc.update(parts)
-    doc.setdefault("context", {"speaker": "me"})
-    loaded = wsm.scene_from_dict(doc)
-    return wsm.Verifier(loaded.providers).check(instruction, loaded.world, loaded.context)
 
 
 def _kind(verdict: wsm.Verdict) -> str:

@@ -12,21 +12,13 @@ from __future__ import annotations
 
 from typing import Any
 
+from _scenario import T0
+from _scenario import check_scene as _check
+
 import wsm
 from wsm._offline._parse import parse
 
-T0 = 1718010000  # 2024-06-10 09:00 UTC
-
 LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
-
-
-def _check(instruction: str, **parts: Any) -> wsm.Verdict:
-    doc: dict[str, Any] = {"wsm_scene": 1, "instruction": instruction, "time": T0}
-    doc.update(parts)
-    doc.setdefault("context", {"speaker": "me"})
-    loaded = wsm.scene_from_dict(doc)
-    verifier = wsm.Verifier(loaded.providers)
-    return verifier.check(instruction, loaded.world, loaded.context)
 
 
 def _reading(text: str) -> list[tuple[str, dict[str, str]]]:
