@@ -56,17 +56,17 @@ BULB = _dev("bulb", "ceiling light", ["turn_on", "turn_off"], "kitchen", power="
 
 CASES: list[tuple[str, tuple[dict[str, Any], ...], wsm.MismatchType | None, wsm.RepairKind]] = [
     ("Set the speaker volume to 45.", (SPEAKER,), None, PROCEED),
-    ("Set the volume of the speaker to 120.", (SPEAKER,), P, CLARIFY),  # category range 0-100
+    ("Set the volume of the speaker to 120.", (SPEAKER,), IL, CLARIFY),  # category range 0-100
     ("Set the speaker volume to 30.", (SPEAKER,), T, INFORM),  # already there
     ("Set the air conditioning to 19 degrees.", (AC,), None, PROCEED),
-    ("Set the air conditioning to 5 degrees.", (AC,), P, CLARIFY),  # below 16
+    ("Set the air conditioning to 5 degrees.", (AC,), IL, CLARIFY),  # below 16
     ("Set the air conditioning to 24 degrees.", (AC,), T, INFORM),
     ("Turn on the bedroom air conditioning.", (AC,), None, PROCEED),
     ("Turn on the kitchen air conditioning.", (AC,), IL, CLARIFY),  # it is in the bedroom
     ("Turn on the dehumidifier.", (AC, SPEAKER), IL, CLARIFY),  # the home has none
     ("Open the blinds.", (BLIND,), None, PROCEED),
-    ("Lock the blinds.", (BLIND,), P, CLARIFY),  # no such operation
-    ("Dim the ceiling light.", (BULB,), P, CLARIFY),
+    ("Lock the blinds.", (BLIND,), IL, CLARIFY),  # no such operation
+    ("Dim the ceiling light.", (BULB,), IL, CLARIFY),
     ("Turn off the ceiling light.", (BULB,), None, PROCEED),
     ("Switch on the ceiling light.", (BULB,), T, INFORM),
     ("Set the speaker to 20.", (SPEAKER,), None, PROCEED),  # the speaker's usual setting is volume

@@ -652,7 +652,7 @@ class OfflineReasoner(Reasoner):
             out.append(
                 Constraint(
                     id=f"{f.index}.{f.clause.action}.{role}.exists",
-                    family=Family.L,
+                    family=self._existence_family(ref),
                     text=text,
                     predicate=Exists(
                         noun=noun, filter=ref.filter, unique=not (ref.plural or ref.any_one)
@@ -665,6 +665,16 @@ class OfflineReasoner(Reasoner):
                 )
             )
         return out
+
+    def _existence_family(self, ref: Referent) -> Family:
+        """A thing nobody perceives is sensing contradicting the instruction (P); several that
+        answer, or a device the home's inventory lacks, is the instruction not fitting the
+        task model (L)."""
+        if ref.status != "missing":
+            return Family.L
+        if ref.category is not None and self.knowledge.kind_of(ref.category) == "device":
+            return Family.L
+        return Family.P
 
     def _descriptors(self, f: _Frame, w: WorldState) -> list[Constraint]:
         out = []
