@@ -7,6 +7,7 @@ it, so a violation can always cite the evidence that falsifies it.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -19,6 +20,7 @@ from ._predicates import (
     AnyOf,
     AttrCompare,
     AttrIs,
+    Effect,
     EntityFilter,
     Exists,
     FirstKnown,
@@ -165,6 +167,41 @@ _ORDER = {
 }
 
 
+_FREE_OF = re.compile(r"\b\w+[- ]free\b|\bfree (?:from|of) \w+")
+_ITEM_SPLIT = re.compile(r"\s*(?:,|;|/|\band\b|\bor\b)\s*")
+
+
+def _text_of(value: Any) -> str | None:
+    if isinstance(value, str):
+        return value.lower()
+    if isinstance(value, (list, tuple)) and all(isinstance(v, str) for v in value):
+        return ", ".join(value).lower()
+    return None
+
+
+def _named_items(text: Any, items: Any) -> list[str] | None:
+    """Which of ``items`` (a list or "a, b and c") the text names, singular or plural, leaving
+    out what it says it is free of ("nut-free", "free from gluten"); None if not text."""
+    body, wanted = _text_of(text), _text_of(items)
+    if body is None or wanted is None:
+        return None
+    body = _FREE_OF.sub(" ", body)
+    out = []
+    for item in _ITEM_SPLIT.split(wanted):
+        stem = item.strip().removesuffix("s")
+        if stem and re.search(rf"\b{re.escape(stem)}(?:s|es)?\b", body):
+            out.append(item.strip())
+    return out
+
+
+def _dimensions(value: Any) -> list[float] | None:
+    """A box's sides ([40, 30, 22]): two or three measurements, else None."""
+    if not isinstance(value, (list, tuple)) or not 2 <= len(value) <= 3:
+        return None
+    sides = [_number(v) for v in value]
+    return None if any(x is None for x in sides) else [float(x) for x in sides if x is not None]
+
+
 def _number(value: Any) -> int | float | None:
     """A finite measurement: a number, or text that spells one ("21.5" from a sensor payload)."""
     if _kind(value) == "number":
@@ -213,6 +250,23 @@ def _compare(p: AttrCompare, w: WorldView) -> Outcome:
     missing = tuple(key for key, f in ((p.left, left), (p.right, right)) if f is None)
     if left is None or right is None:
         return Outcome(TriState.UNKNOWN, missing=missing)
+    if p.op == "excludes":
+        named = _named_items(left.value, right.value)
+        if named is None:
+            return Outcome(TriState.UNKNOWN, (left, right))
+        return Outcome(TriState.of(not named), (left, right))
+    boxes = _dimensions(left.value), _dimensions(right.value)
+    if (
+        boxes[0] is not None
+        and boxes[1] is not None
+        and len(boxes[0]) == len(boxes[1])
+        and p.op != "ne"
+        and not p.margin
+    ):
+        # two boxes ([40, 30, 22] cm in [24, 18, 14] cm): each side, longest with longest
+        pairs = list(zip(sorted(boxes[0]), sorted(boxes[1]), strict=True))
+        held = all(_ORDER[p.op](x, y) if p.op != "eq" else x == y for x, y in pairs)
+        return Outcome(TriState.of(held), (left, right))
     a, b = _number(left.value), _number(right.value)
     if a is None or b is None:
         return Outcome(TriState.UNKNOWN, (left, right))  # a flag or a word is not a measurement
@@ -290,6 +344,17 @@ def matching_entities(
         by_name = [e for e in out if _named(e, flt.names)] if flt.names else []
         exact = [e for e in out if e.category in flt.categories]
         out = by_name or exact or out
+    if flt.prefer:
+        preferred = [
+            e
+            for e in out
+            if all(
+                (fact := _known(world, e.id, a)) is not None
+                and _test("eq", fact.value, v) is TriState.TRUE
+                for a, v in flt.prefer.items()
+            )
+        ]
+        out = preferred or out
     return sorted(out, key=lambda e: e.id)
 
 
@@ -409,6 +474,25 @@ def _neighbours(entity_id: str, w: WorldView) -> set[str]:
     return related
 
 
+_DIRECTIONS = frozenset(["higher", "lower"])
+
+
+def _same_change(mine: Effect, theirs: Effect, w: WorldView) -> bool:
+    """Whether two effects on one setting ask for the same thing. A number and a direction
+    ("set the AC to 18" and "don't make it any colder") compare through the current value."""
+    a, b = _norm(mine.value), _norm(theirs.value)
+    if a == b:
+        return True
+    if (a in _DIRECTIONS) == (b in _DIRECTIONS):
+        return False
+    number, way = (a, b) if b in _DIRECTIONS else (b, a)
+    current = _known(w, mine.entity, mine.attribute)
+    now, target = (_number(current.value) if current else None), _number(number)
+    if now is None or target is None or now == target:
+        return False
+    return bool(way == ("higher" if target > now else "lower"))
+
+
 def _no_conflict(p: NoConflict, w: WorldView) -> Outcome:
     conflicts: list[Fact] = []
     missing: list[tuple[str, str]] = []
@@ -425,7 +509,7 @@ def _no_conflict(p: NoConflict, w: WorldView) -> Outcome:
         clash = any(
             mine.entity == theirs.entity
             and mine.attribute == theirs.attribute
-            and (_norm(mine.value) == _norm(theirs.value)) is (theirs.negated != mine.negated)
+            and _same_change(mine, theirs, w) is (theirs.negated != mine.negated)
             for mine in p.effects
             for theirs in other.effects
         )

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import datetime
 import json
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from functools import cache, cached_property
@@ -95,6 +96,13 @@ class Knowledge(BaseModel):
     attribute_aliases: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Other names a source may report an attribute under (``target_temperature_c`` from a hub
     that says ``target_temp_c``); read only when the attribute itself is not on record."""
+    time_windows: dict[str, Any] = Field(default_factory=dict)
+    """Flags derived from a daily window and the home's clock: ``flags`` maps a flag
+    (``in_quiet_hours``) to the attributes a rule may give its window under ("22:00-07:00"),
+    ``clock`` the attributes a clock record gives the local time under ("23:40")."""
+    storeys: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Storey words ("downstairs", "upstairs") and the room words usually on that storey: "the
+    downstairs lights" are those in the kitchen, hall or living room, not the bedroom's."""
 
     @cached_property
     def _attribute_names(self) -> dict[str, str]:
@@ -285,6 +293,8 @@ class Knowledge(BaseModel):
             attribute_aliases=self.attribute_aliases,
             dosing=self.dosing,
             kinship=self.kinship,
+            storeys=self.storeys,
+            time_windows=self.time_windows,
         )
 
 
@@ -324,6 +334,16 @@ def _with_coloured_parts(adjectives: dict[str, Any], parts: Mapping[str, str]) -
         for part, form in parts.items():
             out.setdefault(f"{word}-{form}", {**adj, "attribute": f"{part}_color"})
     return out
+
+
+_CLOCK = re.compile(r"^\d{1,2}:\d{2}(?::\d{2})?$")
+_WINDOW = re.compile(r"^(\d{1,2}:\d{2})\s*(?:-|–|to|until)\s*(\d{1,2}:\d{2})$")
+
+
+def _minutes(clock: str) -> int:
+    """Minutes since midnight of "HH:MM" (seconds ignored)."""
+    hours, minutes = clock.split(":")[:2]
+    return int(hours) * 60 + int(minutes)
 
 
 class KnowledgeView:
@@ -372,12 +392,63 @@ class KnowledgeView:
             confidence=min(level.confidence, rate.confidence),
         )
 
+    def _in_window(self, entity_id: str, attribute: str) -> Fact | None:
+        """Whether the home's clock is inside the entity's daily window ("22:00-07:00", which
+        may run past midnight). Needs both records; says nothing otherwise."""
+        windows = self.knowledge.time_windows
+        names = windows["flags"][attribute]
+        window = self._first(entity_id, names)
+        if window is None:
+            # a rule looked up that names no such window imposes none
+            looked = [f for n in names if (f := self._world.fact(entity_id, n)) is not None]
+            if looked and all(f.absent and not f.stale for f in looked):
+                return looked[0].model_copy(
+                    update={"attribute": attribute, "value": False, "absent": False}
+                )
+            return None
+        span = _WINDOW.match(str(window.value).strip())
+        if span is None:
+            return None
+        clock = next(
+            (
+                found
+                for e in self._world.entities()
+                if (found := self._first(e.id, windows.get("clock", ()))) is not None
+                and _CLOCK.match(str(found.value).strip())
+            ),
+            None,
+        )
+        if clock is None:
+            return None
+        now, start, end = (_minutes(t) for t in (str(clock.value).strip(), *span.groups()))
+        inside = start <= now < end if start <= end else now >= start or now < end
+        return Fact(
+            entity=entity_id,
+            attribute=attribute,
+            value=inside,
+            channel=clock.channel,
+            source=f"{clock.entity}.{clock.attribute}={clock.value}, window {window.value}",
+            timestamp=clock.timestamp,
+            confidence=min(clock.confidence, window.confidence),
+        )
+
     def _first(self, entity_id: str, names: Iterable[str]) -> Fact | None:
         for name in names:
             found = self._world.fact(entity_id, name)
             if found is not None and not found.absent:
                 return found
         return None
+
+    def _mixture(self, contents: str, attribute: str) -> tuple[Any, str] | None:
+        """What contents described in words imply ("water with blue glass cleaner", "sodium
+        hypochlorite bleach"): each part by its head noun."""
+        values = []
+        for part in _mixture_parts(contents):
+            kind = self.knowledge.classify(part)
+            found = self.knowledge.default(kind, attribute) if kind else None
+            if found is not None:
+                values.append(found[0])
+        return (_mixture_value(values, attribute), "contents") if values else None
 
     def _dose_due(self, entity_id: str, attribute: str) -> Fact | None:
         """Whether a medicine's next dose is due, from the last dose on record and how often it
@@ -438,6 +509,8 @@ class KnowledgeView:
             return self._time_to_limit(entity_id, attribute) or observed
         if self.knowledge.dosing and attribute == self.knowledge.dosing.get("attribute"):
             return self._dose_due(entity_id, attribute) or observed
+        if attribute in self.knowledge.time_windows.get("flags", {}):
+            return self._in_window(entity_id, attribute) or observed
         for dated in self.knowledge.expiry.get(attribute, ()):
             date = self._world.fact(entity_id, dated)
             if date is not None and not date.absent and _passed(date):
@@ -445,7 +518,17 @@ class KnowledgeView:
         for state in self.knowledge.state_implies(attribute):
             seen = self._world.fact(entity_id, state)
             if seen is not None and not seen.absent and isinstance(seen.value, str):
-                says = self.knowledge.states[state].get(seen.value.strip().lower(), {})
+                text = seen.value.strip().lower()
+                says = self.knowledge.states[state].get(text, {})
+                if not says:  # a "~phrase" key: a record worded freely that says it
+                    says = next(
+                        (
+                            v
+                            for k, v in self.knowledge.states[state].items()
+                            if k[:1] == "~" and k[1:] in text
+                        ),
+                        {},
+                    )
                 if attribute in says:
                     return _default_fact(
                         entity_id, attribute, says[attribute], f"{state}:{seen.value}"
@@ -467,12 +550,29 @@ class KnowledgeView:
                         break
             kind = self.knowledge.canonical(contents) if contents else None
             found = self.knowledge.default(kind, attribute) if kind else None
+            if found is None and contents:
+                found = self._mixture(contents, attribute)
             if found is not None:
                 return _default_fact(entity_id, attribute, found[0], f"contents:{contents}")
         found = self.knowledge.default(entity.category or entity.id, attribute)
         if found is None:
             return observed
         return _default_fact(entity_id, attribute, *found)
+
+
+_MIXTURE_SPLIT = re.compile(r"\s*(?:,|\bwith\b|\band\b|\bplus\b|&)\s*")
+
+
+def _mixture_parts(contents: str) -> list[str]:
+    return [p for p in _MIXTURE_SPLIT.split(contents.lower()) if p]
+
+
+def _mixture_value(values: list[Any], attribute: str) -> Any:
+    """A mixture is edible (or free of something) only if every part is; it has another
+    property if one part has it."""
+    if attribute == "edible" or attribute.endswith("_free"):
+        return all(values)
+    return next((v for v in values if v is True), values[0])
 
 
 def _minutes_to_limit(level: Fact, rate: Fact, limit: float) -> float | None:

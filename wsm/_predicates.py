@@ -62,7 +62,9 @@ class AttrCompare(_Predicate):
 
     kind: Literal["compare"] = "compare"
     left: tuple[str, str]
-    op: Literal["lt", "le", "gt", "ge", "eq", "ne"]
+    op: Literal["lt", "le", "gt", "ge", "eq", "ne", "excludes"]
+    """``excludes``: the left text or list names none of the right's items (a label that lists
+    no ingredient of someone's allergies)."""
     right: tuple[str, str]
     margin: float = 0.0
 
@@ -93,6 +95,9 @@ class EntityFilter(_Predicate):
     most_specific: bool = False
     """Keep only the most specific matches: entities named by ``names`` if any, else those whose
     category is exactly one of ``categories`` if any ("the container" is not the cup)."""
+    prefer: dict[str, JsonValue] = Field(default_factory=dict)
+    """Among the matches, those known to have these values win, if any does ("Dad's mug": the
+    one recorded as his, before a mug nobody recorded)."""
 
 
 class Exists(_Predicate):

@@ -626,7 +626,16 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
                 kind=obj.kind or k.kind_of(category),
                 category=category,
                 name=obj.name or (obj.category or obj.id).replace("_", " "),
-                aliases=tuple(obj.aliases),
+                # "guest room", filed as a bedroom: still "the bedroom" once its kind is a room
+                aliases=tuple(obj.aliases)
+                + (
+                    (obj.category.lower(),)
+                    if obj.name
+                    and obj.category
+                    and k.canonical(obj.category) != obj.category
+                    and obj.category.lower() != obj.name.lower()
+                    else ()
+                ),
             )
         )
         seen = [

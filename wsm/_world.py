@@ -303,6 +303,12 @@ class WorldState:
             related |= {
                 r.subject for r in edges if r.relation == "located_in" and r.object in rooms
             }
+        # a room's contents include what lies in or on its furniture (the mess on the rug)
+        inside = {r.subject for r in edges if r.relation == "located_in" and r.object == entity_id}
+        if inside:
+            related |= {
+                r.subject for r in edges if r.relation == "located_in" and r.object in inside
+            }
         related.discard(entity_id)
         return related
 

@@ -131,6 +131,12 @@ class NearbySpec(_Spec):
     filter: dict[str, Any] = Field(default_factory=dict)
     relations: tuple[str, ...] = ()
     """Relation names that count (empty: any except ``located_in``)."""
+    inward: bool = False
+    """Only what is in or on the filler counts (the filler is the relation's object): the box
+    stored in the oven, not the kitchen the oven stands in."""
+    same_room: bool = False
+    """Also what is in the same room as the filler (or as any of several fillers): the person
+    in the kitchen whose light is to go off."""
 
 
 class PreconditionSpec(_Spec):
@@ -220,6 +226,9 @@ class NeedSpec(_Spec):
     phrases: tuple[str, ...]
     purpose: str
     categories: tuple[str, ...] = ()
+    implies: dict[str, Any] | None = None
+    """The command the need asks for when nothing else is said: ``command`` with ``{thing}``
+    ("turn on the {thing}") and the ``categories`` of the thing ("It's freezing": the heater)."""
 
 
 _ROLE = re.compile(r"[a-z_]+")

@@ -42,7 +42,20 @@ _DETERMINERS = frozenset(
 _PRONOUNS = frozenset(["it", "this", "that", "them", "they", "these", "those", "one", "ones"])
 _SPEAKER_WORDS = frozenset(["me", "i", "us", "myself", "ourselves"])
 _ROBOT_WORDS = frozenset(["you", "yourself"])
-_NEGATIONS = ("don't", "do not", "dont", "never", "please don't", "please do not")
+_NEGATIONS = (
+    "don't",
+    "do not",
+    "dont",
+    "never",
+    "please don't",
+    "please do not",
+    # a prohibition for everyone ("nobody start the dishwasher yet")
+    "nobody",
+    "no one",
+    "noone",
+    "don't anyone",
+    "don't anybody",
+)
 # "no hoovering in the study", "no shouting": a prohibition by a gerund
 _NO_GERUND = re.compile(r"^no [a-z]{3,}ing\b")
 _SPATIAL = (
@@ -121,6 +134,9 @@ class NounPhrase:
     modifiers: list[str] = field(default_factory=list)
     """Words before the head that are not adjectives: a place ("the kitchen light") or part of
     a name ("the front door")."""
+    possessor: str | None = None
+    """Whose the thing is said to be: ``$speaker`` ("my", "our"), ``$them`` ("his", "her",
+    "their": someone already named) or a name ("Dad's mug")."""
 
 
 @dataclass
@@ -206,7 +222,8 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     clauses: list[Clause] = []
     unmapped: list[str] = []
     mentions: list[NounPhrase] = []
-    for sentence in _SENTENCE_SPLIT.split(clean):
+    addresses: list[str] = []
+    for sentence in _timed(_sentences(clean), library):
         sentence = sentence.strip(" .!?;,\"'")
         if not sentence:
             continue
@@ -214,19 +231,78 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
         purposes.extend(found)
         if not sentence:
             continue
-        for part in _clauses(sentence, library, knowledge):
+        parts = _clauses(sentence, library, knowledge)
+        for k, part in enumerate(parts):
             clause = _clause(part, library, knowledge)
             if clause is None:
-                if _is_statement(part):
+                # "ugh it's way too loud": a remark after an interjection is still a remark
+                if _is_statement(part) or _is_statement(_strip_polite(part, library)[0]):
                     mentions.extend(_mentions(part, knowledge))
+                    continue
+                introduces = k + 1 < len(parts) and _is_statement(parts[k + 1])
+                if introduces and _is_address(part, library):
+                    addresses.append(part)  # "gas board, here to fix the boiler": who speaks
                     continue
                 unmapped.append(part)
             else:
                 clauses.append(clause)
+    if not clauses:
+        unmapped.extend(addresses)  # with no request at all, it may have been one after all
     for clause in clauses:
         if clause.purpose is None and purposes:
             clause.purpose = purposes[0]
     return ParsedInstruction(clauses, purposes, unmapped, mentions)
+
+
+_RUN_ON = re.compile(r"(?<=[a-z0-9])\s+(?=(?:im|i'm|i am|ive|i've|we're|we are|theres)\s+[a-z])")
+_REPORTING = re.compile(r"^(?:tell|say|text|message|ask|remind|let|write|shout|announce|call)\b")
+
+
+def _sentences(text: str) -> list[str]:
+    """Sentences, and a run-on's statement split off where no punctuation marks it: "turn the
+    oven on to 220 im making cookies" is a command and a remark (not after a verb of saying:
+    "tell mum im home" is one command)."""
+    out: list[str] = []
+    for sentence in _SENTENCE_SPLIT.split(text):
+        pieces = [] if _REPORTING.match(sentence.strip(" .!?;,\"'")) else _RUN_ON.split(sentence)
+        if not pieces:
+            out.append(sentence)
+            continue
+        out.append(pieces[0])
+        for piece in pieces[1:]:
+            if out[-1].rsplit(None, 1)[-1] in _SUBORDINATORS:
+                out[-1] = f"{out[-1]} {piece}"  # "wake me if im asleep": one sentence
+            else:
+                out.append(piece)
+    return out
+
+
+# "run the vacuum while we're out", "close the blinds before I go up": a time clause with a
+# subject of its own is a remark on when, or (with "you") a further step for the robot
+_TIME_CLAUSE = re.compile(
+    r"\s+(?:while|whilst|before|after|until|till|once|as soon as)\s+(?=(?:i|we|you|they|he|she"
+    r"|i'm|im|we're|were|you're|youre|they're|theyre|he's|she's|everyone|everybody)\s)"
+)
+
+
+def _timed(sentences: list[str], library: ActionLibrary) -> list[str]:
+    """Each sentence with its time clauses split off ("… before you go out": "go out")."""
+    out: list[str] = []
+    for sentence in sentences:
+        pieces = _TIME_CLAUSE.split(sentence)
+        out.append(pieces[0])
+        for piece in pieces[1:]:
+            rest = piece.removeprefix("you ")
+            out.append(rest if rest != piece and _starts_with_verb(rest, library) else piece)
+    return out
+
+
+_SUBORDINATORS = frozenset(
+    (
+        *("if", "when", "while", "because", "cause", "as", "since", "unless", "until", "till"),
+        *("before", "after", "that", "so", "where", "once", "whether", "what", "how"),
+    )
+)
 
 
 def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
@@ -242,16 +318,40 @@ def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
 
 _SUBJECT_DETS = r"(?:the|my|our|your|his|her|their|that|this|a|an|one|two|three|four|five|ten|\d+)"
 _STATEMENT = re.compile(
-    r"^(?:i|i'm|im|i am|it's|its|it is|there|we|we're|he|she|they|they're|this is|that's)\b"
+    r"^(?:i|i'm|im|i am|it's|its|it is|there|we|we're|were|you're|youre|he|she|they|they're"
+    r"|this is|that's)\b"
     # "it makes the place smell nice", "it'll shift the mould": a subject "it", not an object
     r"|^it(?:'\w+|\s+\w+s)\b"
-    r"|^(?:the|my|our|your|his|her|their)\s+\w+(?:\s+\w+)?\s+(?:is|are|was|were|has|have)\b"
+    r"|^(?:the|my|our|your|his|her|their|(?!let's)[a-z]+'s)\s+[\w-]+(?:\s+\w+)?\s+(?:is|are|was"
+    r"|were|has|have)\b"
     # "my tea's gone cold", "the bagel's stuck in the toaster", "that chicken's been in for ages"
     r"|^" + _SUBJECT_DETS + r"\s+(?:\w+\s+)?\w+'(?:s|re|ve|ll|d)\s+(?:been|gone|got|stuck|still"
     r"|already|just|not|going|getting|done|finished|ready|cold|hot|empty|full|broken|in|on|off"
     r"|\w+ed)\b"
     # "Rex's been so patient", "Mum's gone out": a named subject with a contracted verb
-    r"|^[a-z]+'(?:s|ve)\s+(?:been|gone|got|still|already|just|not|getting|done|finished)\b"
+    r"|^[a-z]+'(?:s|ve)\s+(?:been|gone|got|still|already|just|not|getting|done|finished"
+    r"|stuck|jammed|broken|empty|full|ready)\b"
+    # "theres juice spilt", "fancy a tea", "dying for a cuppa": context, a wish or a remark
+    r"|^(?:theres|thats|heres|fancy|fancied|dying for|gasping for|could murder)\b"
+    # "no one is home", "everyone's asleep": a statement about people, not a prohibition
+    r"|^(?:nobody|no one|noone|everyone|everybody|someone|somebody)(?:'s|\s+(?:is|was|has"
+    r"|will|can|needs|wants))\b"
+    # "how's his knee been?": a question about someone, context for what is asked next
+    r"|^how(?:'s| is| has| have| are| was| were)\s+(?:his|her|their|my|your|the|[a-z]+'s)\s"
+    # "that'll be the plumber", "here to read the meter": who someone is or why they came
+    r"|^(?:that'll|thatll|this'll|that'd|that must|that should|(?:it's |its )?time for"
+    r"|(?:i'm |we're )?here (?:to|about|for|from|with))\s+\w"
+    # "my cousin's at the door", "the twins are in the garden": where someone or something is
+    r"|^(?:" + _SUBJECT_DETS + r"\s+)?(?:\w+\s+)?\w+(?:'s|'re| is| are)\s+(?:at|in|by|outside)"
+    r"\s+(?:the|his|her|my|our|their)\s+\w+$"
+    # "just checking in on her", "only asking": a remark about oneself, not a command
+    r"|^(?:just|only)\s+\w+ing\b"
+    # "chips going in in a min", "guests coming over at six": a subject and a progressive
+    r"|^(?:the |my |our |some )?\w+(?: \w+)?\s+(?:going|coming)\s+(?:in|on|out|over|round|up)\b"
+    # "the pizza guy's coming", "baby's asleep", "Jayden's here": where someone is, or is off to
+    r"|^(?:" + _SUBJECT_DETS + r"\s+)?(?:\w+\s+)?\w+'(?:s|re)\s+(?:asleep|awake|here|home|back"
+    r"|upstairs|downstairs|outside|(?:coming|arriving|sleeping|napping|resting|working|waiting)"
+    r"(?=$|\s+(?:in|on|at|over|round|up|now|soon|home|here|upstairs|downstairs)\b))"
     # "two minutes should do it", "that will be enough" (not "… would you", a tag question)
     r"|^" + _SUBJECT_DETS + r"(?:\s+\w+){0,2}\s+(?:should|will|would|must|might|ought|needs?"
     r"|looks?|seems?)\s+(?!you\b|we\b|i\b)\w"
@@ -277,7 +377,13 @@ def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
     opens = {
         k + 1
         for k, w in enumerate(raw)
-        if w in _TITLES or (k > 0 and w.endswith("'s") and w[:-2].isalpha())
+        if w in _TITLES
+        or (
+            w.endswith("'s")
+            and w[:-2].isalpha()
+            # "Mum's after-lunch meds": a possessive at the start too, before a describing word
+            and (k > 0 or (k + 1 < len(raw) and raw[k + 1] in knowledge.adjectives))
+        )
     }
     out: list[NounPhrase] = []
     i = 0
@@ -295,7 +401,7 @@ def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
                 i += n
                 break
         else:
-            if words[i].isalpha() and (
+            if words[i].replace("-", "").isalpha() and (
                 (i > 0 and words[i - 1] in _DETERMINERS) or (i == 0 and named_subject) or i in opens
             ):
                 # "okafor's evening pills": the words up to a known head make one phrase
@@ -303,7 +409,7 @@ def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
                     (
                         k
                         for k in range(i + 1, min(i + 3, len(words)))
-                        if i in opens
+                        if (i in opens or words[i] in knowledge.adjectives)  # "her morning meds"
                         and knowledge.canonical(words[k]) is not None
                         and not any(m in opens for m in range(i + 1, k + 1))
                     ),
@@ -313,6 +419,17 @@ def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
                 i = j
             i += 1
     return out
+
+
+def _is_address(part: str, library: ActionLibrary) -> bool:
+    """A short bare noun phrase before a remark: the name someone introduces themselves with
+    ("gas board, here to …", "Tom from next door, I'm …"), with no verb of its own."""
+    words = part.split()
+    return (
+        0 < len(words) <= 3
+        and all(w.isalpha() and w not in _DETERMINERS for w in words)
+        and not any(w in library.verb_heads() for w in words)
+    )
 
 
 def _is_statement(part: str) -> bool:
@@ -333,11 +450,21 @@ def _clauses(sentence: str, library: ActionLibrary, knowledge: Knowledge) -> lis
         stripped = _strip_polite(piece, library)[0]
         if not stripped:
             continue  # "actually, …", "ok, …": nothing but an interjection
-        if out and _continues_noun_phrase(stripped, library, knowledge):
+        described = out and _is_statement(out[-1]) and _only_adjectives(stripped, knowledge)
+        if described or (out and _continues_noun_phrase(stripped, library, knowledge)):
+            # "he likes it nice and warm": a describing word carries on the remark
             out[-1] = f"{out[-1]}{separator}{piece}"
         else:
             out.append(piece)
     return out
+
+
+def _only_adjectives(piece: str, knowledge: Knowledge) -> bool:
+    words = piece.split()
+    return bool(words) and all(w in knowledge.adjectives or w in _DEGREE_WORDS for w in words)
+
+
+_DEGREE_WORDS = frozenset(["very", "really", "nice", "quite", "too", "so", "extra", "properly"])
 
 
 def _continues_noun_phrase(piece: str, library: ActionLibrary, knowledge: Knowledge) -> bool:
@@ -400,13 +527,23 @@ def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
                 text = text[len(prefix) :]
                 changed = stripped = True
                 break
-    text = _TRAILING_POLITE.sub("", text)
+    text = _TRAILING_POLITE.sub("", _TRAILING_ENDEARMENT.sub(r"\1", text))
     return text.strip(" ,"), stripped
 
 
+_TRAILING_ENDEARMENT = re.compile(
+    r"\b(in|up|on|off|out|down|over|round|back|me|us|it|him|her|them|please|thanks),?\s+(?:love"
+    r"|dear|darling"
+    r"|sweetheart|hun|mate|pet)\s*$"
+)
+"""An endearment after a particle or a pronoun ("buzz me in love"): politeness."""
+
+
 _TRAILING_POLITE = re.compile(
-    r"\s*(?:,\s*)?\b(?:please|for me|now|right now|cheers"
-    r"|thanks|thank you)(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?\s*$"
+    r"(?:\s*(?:,\s*)?\b(?:please|pls|plz|for me|now|right now|cheers|ta|thx|ty"
+    # a tag question ("pop the kettle on would you"): politeness, not part of the object
+    r"|would you|will you|could you|can you|would u|will u|can u|yet|just yet|for now"
+    r"|thanks|thank you)(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?){1,2}\s*$"
 )
 
 
@@ -450,9 +587,45 @@ def _readings(
     return out
 
 
+POSITIONS = frozenset(
+    ["left", "right", "front", "back", "middle", "centre", "center", "top", "bottom"]
+)
+"""Words that say where a thing is among others like it ("the pot on the left")."""
+_POSITION_AHEAD = re.compile(
+    r"\b(the|that|this)\s+((?:[\w'-]+\s+){0,3}?[\w'-]+)\s+(?:on|at|in|over on|over at)\s+the\s+"
+    r"(?:far\s+)?(left|right|front|back|middle|centre|center|top|bottom)"
+    r"(?:\s+(?:one|side|hand side|-hand side))?"
+    # only where another phrase follows: "put the cup on the left" is where it goes
+    r"(?=\s+(?:off|from|out of|into|onto|to|in|on|under|next to|by|beside|over)\s)"
+)
+
+
+_TRAILING_DEGREE = re.compile(
+    r"(?<=\S)\s+(?:a (?:little )?bit|a little|a touch|a tad|slightly|a notch)(?: more| less)?$"
+)
+
+
+def _before_head(text: str, position: str) -> str:
+    """ "the pot" + "left": "the left pot" (after any determiner)."""
+    words = text.split()
+    at = 1 if words and words[0] in _DETERMINERS else 0
+    return " ".join([*words[:at], position, *words[at:]])
+
+
+_KEPT_FOR = re.compile(r" for (?:me|us|him|her|them)$")
+_WHEN_LATER = re.compile(
+    r"\s+(?:when|once|as soon as|whenever)\s+(?:he|she|they|it|you|we|i|the\s+\w+)(?:'\w+)?\s+\w.*$"
+)
+
+
 def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause | None:
     prohibited = _NO_GERUND.match(text) is not None  # before "no" is taken for an interjection
+    if text.startswith("no one "):
+        text = "nobody " + text[7:]  # "no one open the door": not the interjection "no"
+    raw = text.strip(" ,")
     text, _ = _strip_polite(text, library)
+    text = _POSITION_AHEAD.sub(r"\1 \3 \2", text)  # "the pot on the left off the heat"
+    text = _TRAILING_DEGREE.sub("", text)  # "turn it down a bit": how far, not what
     negated = prohibited
     for negation in _NEGATIONS:
         if text.startswith(negation + " "):
@@ -475,8 +648,12 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     used = re.match(r"^(?:use|using)\s+(.+?)\s+to\s+(.+)$", text)
     if used:
         instrument, text = used.group(1), used.group(2)
+    text = _WHEN_LATER.sub("", text)  # "let him in when he gets here": when, not what
     text = _light_verb(text, library)
     variants = [text]
+    kept = _KEPT_FOR.search(raw)
+    if kept is not None and not text.endswith(kept.group(0)):
+        variants.append(text + kept.group(0))  # "open the door for me": a verb phrase's "for"
     if mode is not None and mode.start() > 0 and mode.group(0).lstrip().startswith("on "):
         variants.append(f"{text} on")  # "pop the dryer on the wool cycle": "on" is a particle
     best: tuple[float, Clause] | None = None
@@ -490,6 +667,17 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         spec = library.actions[action]
         rest, purpose = _purpose(rest, spec, library)
         roles = _roles(rest, spec, knowledge)
+        object_np = roles.get(_object_role(spec) or "")
+        if (
+            particle_at_end
+            and phrase[-1] in ("back", "away")
+            and words[-1] != phrase[-1]
+            and object_np
+            and object_np.near
+        ):
+            # "put the straightener back in the drawer": not "put back", since nothing of
+            # that verb takes "in the drawer"; the place is where it goes
+            continue
         if instrument is not None and "instrument" in spec.roles:
             roles["instrument"] = noun_phrase(instrument, knowledge)
         score = _score(spec, roles, knowledge, len(phrase), particle_at_end)
@@ -530,7 +718,9 @@ def _light_verb(text: str, library: ActionLibrary) -> str:
 
 _PARTICLES = frozenset(["out", "up", "off", "on", "down", "away", "back", "over"])
 # "keep it quiet in here", "leave it shut over there": a result after the object, like a particle
-_RESULTATIVES = frozenset(["quiet", "shut", "closed"])
+_RESULTATIVES = frozenset(
+    ["quiet", "shut", "closed", "colder", "cooler", "warmer", "hotter", "louder", "quieter"]
+)
 # "take a nice picture of": a quantifier or an everyday adjective inside a verb phrase
 _VERB_FILLERS = frozenset(
     {"a", "an", "some", "few", "several", "more", "any", "couple", "of", "nice", "quick", "good"}
@@ -609,11 +799,16 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
         if n == 2 and tail[0] in _PARTICLES | _RESULTATIVES and tail[0] in rest[1:]:
             k = rest.index(tail[0], 1)
             if k + 1 < len(rest) and rest[k + 1] in _DETERMINERS:
+                if tail[0] == "off":
+                    return rest, True  # "take the pot off the hob": "off" marks where from
                 return None
             if k + 1 < len(rest) and rest[k + 1] == "of":
                 return rest, True  # "get the pot out of the cupboard": "out of" marks a role
             return rest[:k] + rest[k + 1 :], True
     return None
+
+
+_STRAY_DIRECTION = re.compile(r"\s(?:into|onto)\s")
 
 
 def _score(
@@ -624,6 +819,8 @@ def _score(
             return None
     score = float(verb_len) + (0.5 if late else 0.0)
     for role, np in roles.items():
+        if _STRAY_DIRECTION.search(np.text):
+            score -= 2.0  # "empty the bucket into the sink": a reading with no role for "into"
         role_spec = spec.roles.get(role)
         if role_spec is None or not role_spec.categories or np.category is None:
             continue
@@ -744,7 +941,7 @@ _ALONG_WITH = re.compile(r"\s+(?:in\s+)?with\s+(?:her|him|them|me|us)$")
 
 _PRONOUN_PARTICLE = re.compile(
     r"^(it|them|this|that|these|those|him|her)\s+(?:out|back|over|along|round|around|across"
-    r"|outside|inside|downstairs|upstairs)$"
+    r"|outside|inside|downstairs|upstairs|up|down|in|through)$"
 )
 
 
@@ -775,12 +972,23 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     if m is not None:
         near = noun_phrase(m.group(2), knowledge)
         text = text[: m.start()].strip()
+        if near.head in POSITIONS and near.category is None and not near.conjuncts:
+            # "the pot on the left": where it is among its like, not a thing it is beside
+            text, near = (
+                f"{near.head} {text}" if " " not in text else _before_head(text, near.head),
+                None,
+            )
     words = [w for w in re.split(r"\s+", text) if w]
     other = "other" in words or "another" in words
+    possessor = _possessor(words)
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
     while len(words) > 1 and words[-1] in (
         "back",
         "away",
+        "up",
+        "down",
+        "upstairs",
+        "downstairs",
         "through",
         "across",
         "along",
@@ -834,7 +1042,24 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         other=other,
         near=near,
         modifiers=modifiers,
+        possessor=possessor,
     )
+
+
+_MY = frozenset(["my", "our"])
+_THEIR = frozenset(["his", "her", "their"])
+
+
+def _possessor(words: list[str]) -> str | None:
+    """Whose the noun phrase says the thing is ("my glasses", "her walker", "Dad's mug")."""
+    if not words:
+        return None
+    if words[0] in _MY:
+        return "$speaker"
+    if words[0] in _THEIR and len(words) > 1:
+        return "$them"
+    owner = next((w for w in words[:-1] if w.endswith("'s") and len(w) > 2), None)
+    return owner.removesuffix("'s") if owner is not None else None
 
 
 _NUMBERS = frozenset(

@@ -47,7 +47,16 @@ from ._library import (
     RoleSpec,
 )
 from ._library import load_library as _load_library
-from ._parse import Clause, noun_phrase, parse, quantity
+from ._parse import (
+    Clause,
+    NounPhrase,
+    ParsedInstruction,
+    _base,
+    normalise,
+    noun_phrase,
+    parse,
+    quantity,
+)
 from ._resolve import Referent, resolve
 
 __all__ = ["OfflineReasoner"]
@@ -60,6 +69,12 @@ _KIND = {
     Family.R: AssumptionKind.NORMATIVE,
     Family.M: AssumptionKind.MULTI_USER,
 }
+# another person's "No!", "Hey, that's mine", "Leave it!" with no command of their own
+_OBJECTION = re.compile(
+    r"^(?:no+\b|nope\b|no way\b|noo+\b|hey,? (?:that's|thats|it's|its) mine\b|(?:that's|thats"
+    r"|it's|its) mine\b|leave it\b|give it back\b|i'm (?:still )?using (?:it|that)\b"
+    r"|i'm still (?:watching|playing|using|reading)\b)"
+)
 _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
 _MAX_REQUESTS = 5
 _DIGITS = re.compile(r"(-?\d+(?:\.\d+)?)\s*(.*)$")
@@ -89,8 +104,39 @@ _MODE_FILLERS = frozenset(
 )
 
 
-_UP_WORDS = frozenset(["up", "raise", "increase", "louder", "brighten", "boost"])
-_DOWN_WORDS = frozenset(["down", "lower", "decrease", "quieter", "dim", "reduce"])
+_WITHIN = frozenset(["located_in", "on", "in", "inside"])
+_STANDING = re.compile(
+    r"^if (?P<who>[a-z.' ]+?) (?:wants|tries|asks|needs|decides|starts|goes) to (?P<act>[a-z ]+?)"
+    r"(?: in the night| at night| tonight| later| alone| on (?:his|her|their) own)?,? (?:please )?"
+    r"(?:buzz|call|ring|page|fetch|get|tell|wake|shout for|come and get) (?:me|us)\b"
+)
+"""A standing instruction about someone: "if Mr Evans wants to get up, buzz me first"."""
+_ACT_FILLERS = frozenset(["the", "a", "an", "to", "his", "her", "their", "some"])
+_THIRD_PERSON = frozenset(["his", "her", "hers", "him", "their", "them", "she", "he", "they"])
+_KIN = frozenset(
+    [
+        "aunt",
+        "auntie",
+        "aunty",
+        "uncle",
+        "niece",
+        "nephew",
+        "cousin",
+        "brother",
+        "sister",
+        "sibling",
+        "husband",
+        "wife",
+    ]
+)
+"""Kin words that name someone other than the speaker ("my aunt's tablets")."""
+_FIRST_SECOND = frozenset(["i", "me", "my", "mine", "we", "us", "our", "you", "your", "robot"])
+_UP_WORDS = frozenset(
+    ["up", "raise", "increase", "louder", "brighten", "boost", "warmer", "hotter", "brighter"]
+)
+_DOWN_WORDS = frozenset(
+    ["down", "lower", "decrease", "quieter", "dim", "reduce", "colder", "cooler", "darker"]
+)
 
 
 @dataclass
@@ -114,6 +160,8 @@ class _Frame:
             return role
         if ref.status == "speaker":
             return "you"
+        if (ref.owner is not None or ref.playing) and len(ref.ids) > 1:
+            return ref.noun  # "Dad's mug": which of them the records are still to say
         if len(ref.ids) > 1:
             # every constraint and request of the frame asks; a plural referent may have
             # hundreds of members (a rule per policy), so the joined label is computed once
@@ -155,7 +203,12 @@ class OfflineReasoner(Reasoner):
         speaker = context.speaker
         text, excluded = self._corrected(instruction, context)
         parsed = parse(text, self.library, self.knowledge)
+        if parsed.purposes and not parsed.clauses and not parsed.unmapped:
+            parsed = self._implied(parsed, w, speaker)
         antecedents: list[str] = list(context.attended)
+        # what the robot attended to, while nothing this utterance says comes before it
+        attended = () if parsed.mentions else tuple(context.attended)
+        doses: dict[str, dict[str, str]] = {}
         if parsed.mentions:
             # "the bagel's stuck in the toaster - dig it out": what a statement names is what
             # a later "it" most likely means, before anything attended earlier
@@ -167,15 +220,32 @@ class OfflineReasoner(Reasoner):
                 and len(ref.ids) == 1
             ]
             antecedents = list(dict.fromkeys([*named, *antecedents]))
+            doses = {  # "it's time for her evening pills - bring them": the dose "them" means
+                ref.ids[0]: dose
+                for np in parsed.mentions
+                for word in (*np.adjectives, *np.modifiers)
+                if (dose := self._dose(word))
+                and len(
+                    (ref := resolve(np, w, self.knowledge, speaker=speaker, antecedents=[])).ids
+                )
+                == 1
+            }
         frames: list[_Frame] = []
         clauses = _one_per_conjunct(self._paired(parsed.clauses), self.library)
         for index, clause in enumerate(clauses):
-            frame = self._bind(index, clause, w, speaker, antecedents, excluded)
+            frame = self._bind(index, clause, w, speaker, antecedents, excluded, attended)
             frame.siblings = tuple(
                 c.action for j, c in enumerate(clauses) if j != index and not c.negated
             )
             frames.append(frame)
-        others = self._other_requests(context, w, antecedents)
+        _inherit_failed_antecedents(frames)
+        for frame in frames if doses else ():
+            named_dose = doses.get(frame.bindings.get("theme", ""))
+            if named_dose is not None and "dose_given" not in frame.params:
+                frame.params.update(named_dose)
+        others = self._other_requests(context, w, antecedents, frames)
+        for frame in frames:
+            self._endorsed(frame, others, w)
         constraints: list[Constraint] = []
         deciding = list(frames)  # the frame whose bindings each constraint's requests use
         for frame in frames:
@@ -187,15 +257,19 @@ class OfflineReasoner(Reasoner):
                 asked = self._bind(frame.index, counter, w, speaker, list(antecedents), excluded)
                 deciding[frame.index] = asked
                 constraints.extend(self._constraints(asked, w, others))
+        constraints.extend(self._standing(instruction, context, frames, w))
         view = KnowledgeView(w, self.knowledge)
         outcomes = [(c, evaluate(c.predicate, view)) for c in constraints]
         pre = [(c, o.value) for c, o in outcomes]
         # A safety condition that only a commonsense default decides is still looked at: the
-        # default says what a fork usually is, perception what this one is.
+        # default says what a fork usually is, perception what this one is. So is a failure only
+        # a default decides: a thermostat's usual range is not the range this one reports.
         guessed = {
             c.id
             for c, o in outcomes
-            if c.critical and o.value is not TriState.UNKNOWN and any(f.default for f in o.facts)
+            if (c.critical or o.value is TriState.FALSE)
+            and o.value is not TriState.UNKNOWN
+            and any(f.default for f in o.facts)
         }
         requests = self._requests(pre, deciding, w, context, guessed)
         human = HumanState(
@@ -307,6 +381,7 @@ class OfflineReasoner(Reasoner):
         speaker: str,
         antecedents: list[str],
         excluded: tuple[str, ...],
+        attended: tuple[str, ...] = (),
     ) -> _Frame:
         spec = self.library.actions[clause.action]
         frame = _Frame(index, clause, spec, speaker)
@@ -323,7 +398,10 @@ class OfflineReasoner(Reasoner):
         if any(r.value for r in spec.roles.values()):
             clause, setting = self._setting_named(clause, spec)
             frame.clause = clause
-        for role, role_spec in spec.roles.items():
+        # "bring Granny her shawl": "her" is someone the command names, so bind them first
+        theirs = {r for r, np in clause.roles.items() if np.possessor == "$them"}
+        ordered = sorted(spec.roles.items(), key=lambda item: item[0] in theirs)
+        for role, role_spec in ordered:
             np = clause.roles.get(role)
             if role_spec.value:
                 if np is not None:
@@ -364,13 +442,27 @@ class OfflineReasoner(Reasoner):
                     plural_ok=role_spec.plural_ok,
                     prefer=role_spec.categories,
                 )
+                singular = np.text in ("it", "this", "that") and not np.other
+                if attended and singular:
+                    ref = _among_attended(ref, attended, antecedents, w)
+                if ref.status == "unresolved" and singular:
+                    ref = self._playing(ref, role_spec.categories, w)
             if ref.status == "virtual" and role_spec.must_exist:
                 ref.status = "missing"  # a kind of thing is not enough: this role needs the thing
             frame.refs[role] = ref
+            owner = self._named_possessor(np, w)
+            if owner is not None and owner not in antecedents:
+                antecedents.insert(0, owner)  # "Mrs Okoro's tray … to her room": her is Mrs Okoro
             if ref.bound is not None:
                 frame.bindings[role] = ref.bound
             elif ref.status == "virtual":
                 frame.bindings[role] = ref.category or ref.noun
+        room = self._room_of(frame.bindings.get("theme"), w)
+        if room is not None:  # the room the thing is in, however deep ("on the table in …")
+            frame.params["theme_room"] = room
+        theme_np = clause.roles.get("theme")
+        for word in (*theme_np.adjectives, *theme_np.modifiers) if theme_np is not None else ():
+            frame.params.update(self._dose(word))
         if spec.actuators:
             self._actuate(frame, w)
         for ref in frame.refs.values():
@@ -384,15 +476,77 @@ class OfflineReasoner(Reasoner):
                     antecedents.insert(0, entity_id)
         return frame
 
+    def _playing(self, ref: Referent, categories: tuple[str, ...], w: WorldState) -> Referent:
+        """ "It's way too loud, turn it down", nothing named before: one of the devices the
+        role takes, and the one that is playing once their states are read (the only one
+        there is, if there is one)."""
+        if not categories:
+            return ref
+        flt = EntityFilter(categories=categories, kinds=("device",))
+        ids = [
+            e.id for e in matching_entities(flt, KnowledgeView(w, self.knowledge), self.knowledge)
+        ]
+        if len(ids) == 1:
+            return Referent(ref.noun, ids, status="found")
+        if not ids:
+            return ref
+        chosen = EntityFilter(names=tuple(ids), most_specific=True, prefer={"playing": True})
+        return Referent("device", ids, status="ambiguous", filter=chosen, playing=True)
+
+    def _implied(self, parsed: ParsedInstruction, w: WorldState, speaker: str) -> ParsedInstruction:
+        """ "Brr, it's freezing in here." and nothing else: the command the need implies, for the
+        one thing of its kind in the speaker's room (else in the home); none or several: as is."""
+        here = {r.object for r in w.relations(subject=speaker, relation="located_in")}
+        for need in self.library.needs.values():
+            implied = need.implies
+            if need.purpose not in parsed.purposes or not implied:
+                continue
+            kinds = tuple(implied.get("categories", ()))
+            things = [
+                e
+                for e in w.entities()
+                if e.kind not in ("robot", "policy", "person")
+                and any(self.knowledge.is_a(e.category or e.id, c) for c in kinds)
+            ]
+            near = [
+                e
+                for e in things
+                if any(r.object in here for r in w.relations(subject=e.id, relation="located_in"))
+            ]
+            found = near if here and near else things
+            if len(found) != 1:
+                continue
+            command = str(implied["command"]).replace("{thing}", found[0].label.lower())
+            clauses = parse(command, self.library, self.knowledge).clauses
+            if clauses:
+                return replace(parsed, clauses=clauses)
+        return parsed
+
     def _actuate(self, frame: _Frame, w: WorldState) -> None:
         """ "Lock the front door": the device that acts for the object (a smart lock related to
         it, or named after it) is what the command reads and drives, if there is exactly one."""
         role = next((r for r, s in frame.spec.roles.items() if s.object), None)
         ref = frame.refs.get(role) if role else None
         named = w.entity(ref.bound) if ref is not None and ref.bound else None
+        actuators = frame.spec.actuators
+        if role is not None and ref is not None and named is None and not ref.ids:
+            # "unlock the front door" where only the "front door lock" is on record: the one
+            # actuator named after the words stands for the thing itself
+            words = frame.clause.roles[role].text.lower() if role in frame.clause.roles else ""
+            called = [
+                e.id
+                for e in w.entities()
+                if words
+                and any(self.knowledge.is_a(e.category or e.id, a) for a in actuators)
+                and e.name.lower().startswith(words + " ")
+            ]
+            if len(called) == 1:
+                flt = EntityFilter(names=(called[0],), most_specific=True)
+                frame.refs[role] = replace(ref, ids=called, status="found", filter=flt)
+                frame.bindings[role] = called[0]
+            return
         if role is None or ref is None or named is None:
             return
-        actuators = frame.spec.actuators
         if any(self.knowledge.is_a(named.category or named.id, a) for a in actuators):
             return
         if w.value(named.id, "operations") is not None:
@@ -529,14 +683,88 @@ class OfflineReasoner(Reasoner):
             ]
             if len(named) == 1:
                 return Referent(named[0].label, [named[0].id], named[0].category, "found")
-            return None
-        for word in re.findall(r"[a-z][a-z'-]*", text):
-            category = self.knowledge.canonical(word)
-            if category is not None and any(
-                self.knowledge.is_a(category, c) for c in spec.categories
-            ):
-                return Referent(word, [], category=category, status="virtual")
+            # whose details a request is about ("his readings"); who is let in is another matter
+            return None if spec.object else self._third_person(text, w, speaker)
+        words = [x.removesuffix("'s") for x in re.findall(r"[a-z][a-z'-]*", text)]
+        for i in range(len(words)):
+            for n in range(min(self.knowledge.max_words, len(words) - i), 0, -1):
+                word = " ".join(words[i : i + n])  # "test results": a phrase of several words
+                category = self.knowledge.canonical(word)
+                if category is not None and any(
+                    self.knowledge.is_a(category, c) for c in spec.categories
+                ):
+                    return Referent(word, [], category=category, status="virtual")
         return None
+
+    def _named_possessor(self, np: NounPhrase | None, w: WorldState) -> str | None:
+        """The one person a possessive names by name ("Mrs Okoro's tray"): someone the command
+        mentions, whom a later "her" may mean."""
+        word = np.possessor if np is not None else None
+        if not word or word.startswith("$"):
+            return None
+        people = [
+            e.id
+            for e in w.entities()
+            if e.kind == "person" and word in (e.id.lower(), *e.name.lower().split())
+        ]
+        return people[0] if len(people) == 1 else None
+
+    def _dose(self, word: str) -> dict[str, str]:
+        """The params a dose word binds: "evening" the evening dose, recorded as given or not
+        (``dose_given``, ``dose_compartment``); "after-tea" also the meal it follows."""
+        adj = self.knowledge.adjectives.get(word)
+        if adj is None or adj.attribute != "dose_time":
+            return {}
+        out = {
+            "dose_given": f"{adj.value}_dose_given",
+            "dose_compartment": f"{adj.value}_compartment",
+        }
+        if word.startswith("after-"):  # "his after-tea tablets": once he has eaten
+            out["meal_eaten"] = f"{adj.value}_meal_eaten"
+            out["meal_intake"] = f"{adj.value}_meal_intake"
+        return out
+
+    def _room_of(self, entity_id: str | None, w: WorldState) -> str | None:
+        seen: set[str] = set()
+        while entity_id is not None and entity_id not in seen:
+            seen.add(entity_id)
+            entity = w.entity(entity_id)
+            if entity is None:
+                return None
+            if entity.kind == "room" or self.knowledge.kind_of(entity.category) == "room":
+                return entity_id
+            entity_id = next(
+                (r.object for r in w.relations(subject=entity_id) if r.relation in _WITHIN), None
+            )
+        return None
+
+    def _third_person(self, text: str, w: WorldState, speaker: str) -> Referent | None:
+        """ "His readings", "my aunt's tablets": someone other than the speaker, though unnamed.
+        The one other person here (else the one resident); nobody to pick is unresolved, never
+        the speaker."""
+        word = next(
+            (
+                x
+                for x in re.findall(r"[a-z]+", text)
+                if x in _THIRD_PERSON
+                or x in _KIN
+                or x in self.knowledge.kinship
+                or (
+                    x not in _FIRST_SECOND
+                    and (c := self.knowledge.canonical(x)) is not None
+                    and self.knowledge.is_a(c, "person")
+                )
+            ),
+            None,
+        )
+        if word is None:
+            return None
+        others = [e for e in w.entities() if e.kind == "person" and e.id != speaker]
+        if len(others) > 1:
+            others = [e for e in others if w.value(e.id, "role") == "resident"] or others
+        if len(others) == 1:
+            return Referent(others[0].label, [others[0].id], others[0].category, "found")
+        return Referent(word, [], status="unresolved")
 
     def _direction(self, f: _Frame, setting: str | None, w: WorldState) -> None:
         """No value given ("turn the telly up"): the setting it changes and which way, for its
@@ -615,7 +843,10 @@ class OfflineReasoner(Reasoner):
         out.extend(self._referential(f, w))
         out.extend(self._descriptors(f, w))
         if any(
-            f.refs.get(r) is not None and f.refs[r].status in ("missing", "ambiguous", "unresolved")
+            (ref := f.refs.get(r)) is not None
+            and ref.status in ("missing", "ambiguous", "unresolved", "inherited")
+            and ref.owner is None  # "my glasses": every candidate is checked until records say
+            and not ref.playing
             for r in f.spec.roles
         ):
             return out  # cannot instantiate preconditions until the referent is clear
@@ -660,8 +891,16 @@ class OfflineReasoner(Reasoner):
                     severity=Severity.LOW,
                     frame=f.index,
                     repair=None,
-                    channels=(Channel.PERCEPTION,),
-                    rule="exists",
+                    channels=(Channel.PERCEPTION, Channel.STAKEHOLDER)
+                    if ref.owner
+                    else (Channel.IOT,)
+                    if ref.playing
+                    else (Channel.PERCEPTION,),
+                    rule=f"owner.{role}"
+                    if ref.owner
+                    else f"playing.{role}"
+                    if ref.playing
+                    else "exists",
                 )
             )
         return out
@@ -709,6 +948,8 @@ class OfflineReasoner(Reasoner):
                 adj = self.knowledge.adjectives[word]
                 if f" {word} " in own_name and adj.attribute != "temperature_c":
                     continue  # "the big water jug" is what it is called, not a size to check
+                if adj.attribute == "dose_time":
+                    continue  # "the evening tablets": which dose, checked by the dose rules
                 predicate = _PREDICATE.validate_python(
                     {
                         "kind": "attr",
@@ -862,7 +1103,16 @@ class OfflineReasoner(Reasoner):
             if bound in (r.subject, r.object)
             and (r.relation != "located_in" or "located_in" in spec.relations)
             and (not spec.relations or r.relation in spec.relations)
+            and (not spec.inward or r.object == bound)
         }
+        if spec.same_room:
+            # "turn off the downstairs lights" with Grandpa in the kitchen: whoever shares a
+            # room with any of the fillers, where the speaker is not there to see them
+            anchors = [bound] if bound else (anchor.ids if anchor is not None else [])
+            rooms = {
+                r.object for a in anchors for r in w.relations(subject=a, relation="located_in")
+            } - {r.object for r in w.relations(subject=f.speaker, relation="located_in")}
+            related |= {r.subject for r in w.relations(relation="located_in") if r.object in rooms}
         flt = EntityFilter.model_validate(spec.filter)
         view = KnowledgeView(w, self.knowledge)
         ids = [
@@ -953,8 +1203,65 @@ class OfflineReasoner(Reasoner):
             rule="multi_user",
         )
 
+    def _standing(
+        self, instruction: str, context: InteractionContext, frames: list[_Frame], w: WorldState
+    ) -> list[Constraint]:
+        """ "If Mr Evans wants to get up, buzz me first": someone else's standing instruction
+        about a person. When this command is by or for that person and does what it names, the
+        one who asked is called first (a ``multi_user`` conflict), not bypassed."""
+        if self.library.multi_user is None:
+            return []
+        said = {_base(x) for x in re.findall(r"[a-z]+", normalise(instruction))}
+        latest = {u.speaker: u.text for u in context.utterances if u.speaker != context.speaker}
+        out: list[Constraint] = []
+        for other, text in latest.items():
+            m = _STANDING.match(normalise(text))
+            if m is None:
+                continue
+            who = m.group("who").replace(".", "").strip()
+            people = [
+                e.id
+                for e in w.entities()
+                if e.kind == "person" and who in (e.id.lower(), e.name.lower().replace(".", ""))
+            ]
+            act = [x for x in m.group("act").split() if x not in _ACT_FILLERS]
+            if len(people) != 1 or not act or not all(_base(x) in said for x in act):
+                continue
+            for f in frames:
+                if f.clause.negated or people[0] not in (f.speaker, *f.bindings.values()):
+                    continue
+                effect = Effect(entity=people[0], attribute="unaccompanied", value=m.group("act"))
+                theirs = effect.model_copy(update={"negated": True})
+                request = OtherRequest(speaker=other, text=text, effects=(theirs,))
+                out.append(self._conflict(f, w, [effect], [request]))
+                break
+        return out
+
+    def _endorsed(self, f: _Frame, others: list[OtherRequest], w: WorldState) -> None:
+        """A role whose default is ``$endorsers``: the other people whose latest request asks for
+        an outcome this command brings about ("let him in", said earlier by the resident)."""
+        role = next((r for r, s in f.spec.roles.items() if s.default == "$endorsers"), None)
+        if role is None or not others:
+            return
+        mine = {(e.entity, e.attribute, repr(e.value)) for e in self._effects(f)}
+        ids = [
+            o.speaker
+            for o in others
+            if o.speaker in w
+            and any(
+                not e.negated and (e.entity, e.attribute, repr(e.value)) in mine for e in o.effects
+            )
+        ]
+        if ids:
+            f.refs[role] = Referent(ids[0], ids, status="found", plural=len(ids) > 1)
+            f.bindings[role] = ids[0]
+
     def _other_requests(
-        self, context: InteractionContext, w: WorldState, antecedents: list[str]
+        self,
+        context: InteractionContext,
+        w: WorldState,
+        antecedents: list[str],
+        frames: Sequence[_Frame] = (),
     ) -> list[OtherRequest]:
         out = []
         latest: dict[str, str] = {}
@@ -970,6 +1277,15 @@ class OfflineReasoner(Reasoner):
                     e.model_copy(update={"negated": True}) if clause.negated else e
                     for e in self._effects(frame)
                 )
+            if not parsed.clauses and _OBJECTION.match(text.strip().lower()):
+                # "No! I'm still watching my show": no command of their own, but against this
+                # one, whatever it would change
+                effects = [
+                    e.model_copy(update={"negated": True})
+                    for f in frames
+                    if not f.clause.negated
+                    for e in self._effects(f)
+                ]
             if effects:
                 out.append(OtherRequest(speaker=speaker, text=text, effects=tuple(effects)))
         return out
@@ -1030,6 +1346,7 @@ class OfflineReasoner(Reasoner):
                 value is not TriState.UNKNOWN
                 and not isinstance(c.predicate, NoConflict)
                 and c.id not in (guessed or ())
+                and not c.rule.startswith(("owner.", "playing."))  # which one: always asked
             ):
                 continue
             frame = frames[c.frame]
@@ -1066,6 +1383,30 @@ class OfflineReasoner(Reasoner):
                 specs[f"{name}.{pre.id}"] = pre.evidence
         if self.library.multi_user is not None:
             specs["multi_user"] = self.library.multi_user.evidence
+        for role in {r for name in self.library.actions for r in self.library.actions[name].roles}:
+            # "my glasses", "Dad's mug": whose each candidate is, from the household's records
+            specs[f"owner.{role}"] = (
+                EvidenceSpec(
+                    check="OwnershipRecord",
+                    channel=Channel.STAKEHOLDER,
+                    args=(f"${role}",),
+                    reads=((f"${role}", "owner"),),
+                    why="Whose each candidate is says which one the instruction means.",
+                    expected="exactly one of them is recorded as theirs",
+                ),
+            )
+        for role in {r for name in self.library.actions for r in self.library.actions[name].roles}:
+            # "turn it down" with nothing named: which of the devices is playing
+            specs[f"playing.{role}"] = (
+                EvidenceSpec(
+                    check="DeviceState",
+                    channel=Channel.IOT,
+                    args=(f"${role}",),
+                    reads=((f"${role}", "playing"),),
+                    why="The device that is playing is the one meant.",
+                    expected="exactly one of them is playing",
+                ),
+            )
         specs["descriptor"] = (
             EvidenceSpec(
                 check="ObserveAttributes",
@@ -1292,6 +1633,39 @@ def _render(template: str, labels: dict[str, str], f: _Frame) -> str:
     for role, label in labels.items():
         text = text.replace("{" + role + "}", label)
     return _THE_YOU.sub("you", text) if "the you" in text else text
+
+
+def _among_attended(
+    ref: Referent, attended: tuple[str, ...], antecedents: list[str], w: WorldState
+) -> Referent:
+    """ "Put it back", said of the scissors and the tape the robot just handed over: "it" is
+    one of them, and nothing said picks which (unless the instruction named one already)."""
+    if ref.status != "found" or not antecedents or not set(antecedents) <= set(attended):
+        return ref
+    things = [
+        a
+        for a in antecedents
+        if (e := w.entity(a)) is not None and e.kind not in ("person", "animal", "room")
+    ]
+    if len(things) < 2:
+        return ref
+    flt = EntityFilter(names=tuple(things), most_specific=True)
+    return Referent("thing", things, status="ambiguous", filter=flt)
+
+
+def _inherit_failed_antecedents(frames: list[_Frame]) -> None:
+    """ "Take the mince out of the freezer and pop it in the fridge", with no mince: the "it" of
+    a later step is the thing an earlier step could not find or pick out. That step already asks
+    about it, so the pronoun is not a second, unrelated question."""
+    failed = False
+    for frame in frames:
+        for ref in frame.refs.values():
+            if failed and ref.status == "unresolved" and not ref.ids:
+                ref.status, ref.filter = "inherited", None
+        failed = failed or any(
+            (it := frame.refs.get(role)) is not None and it.status in ("missing", "ambiguous")
+            for role in ("theme", "destination")
+        )
 
 
 def _uncertainty(context: InteractionContext) -> float:

@@ -15,6 +15,8 @@ from ._parse import NounPhrase
 __all__ = ["Referent", "resolve"]
 
 _NON_REFERENTS = ("robot", "policy")
+_GENERIC_PLACES = frozenset({"room", "place", "outdoors"})
+"""Place kinds too broad for a word to name one place by its kind ("the room light")."""
 
 
 @dataclass
@@ -38,6 +40,12 @@ class Referent:
     """The container was named by place, its contents only assumed ("the coffee in the mug")."""
     via: str | None = None
     """The entity the words named, where a device acts for it (the front door's smart lock)."""
+    playing: bool = False
+    """ "Turn it down", with nothing named before: one of the devices, the one playing when the
+    device states come back."""
+    owner: str | None = None
+    """Whose the words say it is, where several candidates remain until the records say whose
+    each is ("my glasses": two pairs, until the household profile says which is hers)."""
 
     @property
     def bound(self) -> str | None:
@@ -138,6 +146,10 @@ def resolve(
         return _other_one(np, world, knowledge, antecedents, excluded)
     near = None
     anchor: Referent | None = None
+    if np.near is not None and not np.near.conjuncts:
+        by_name = _named_with_place(np, world, excluded)
+        if by_name is not None:
+            return by_name  # "the cupboard under the sink" is what is called so, place and all
     if np.near is not None:
         anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
         if np.category and knowledge.is_a(np.category, "substance") and anchor.ids:
@@ -227,6 +239,37 @@ def resolve(
         ]
         if named:
             candidates, flt = named, called
+    if not candidates and np.category is not None and np.head.endswith("s"):
+        # "the glasses" with no spectacles here: the drinking glasses, the singular's kind
+        kind = next(
+            (
+                c
+                for w in singulars(np.head)
+                if (c := knowledge.canonical(w)) not in (None, np.category)
+            ),
+            None,
+        )
+        alike = flt.model_copy(update={"categories": (kind,)}) if kind is not None else None
+        found = [
+            e
+            for e in (matching_entities(alike, view, knowledge) if alike is not None else [])
+            if e.kind not in _NON_REFERENTS
+        ]
+        if alike is not None and found:
+            flt, candidates, np = alike, found, replace(np, category=kind, plural=True)
+    if not candidates and np.category is not None:
+        # "the sellotape": a roll of "adhesive tape" whose name ("clear tape") says the kind
+        kinds = [
+            e
+            for e in matching_entities(EntityFilter(exclude=exclude, near=near), view, knowledge)
+            if e.kind not in _NON_REFERENTS
+            and e.name
+            and (kind := knowledge.classify(e.name)) is not None
+            and knowledge.is_a(kind, np.category)
+        ]
+        if kinds:
+            candidates = kinds
+            flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in kinds))})
     if not candidates and np.category is None and not np.modifiers:
         # "the charger" for a "phone charger" nobody put in the table: the name's head noun
         heads = [
@@ -274,9 +317,33 @@ def resolve(
             update={"exclude": (*flt.exclude, *(e.id for e in candidates if e not in inside))}
         )
         candidates = inside
+    if anchor is not None and near is None and room is None and len(anchor.ids) > 1:
+        # "the towel from the upstairs bathroom" with two bathrooms upstairs: one in either
+        inside = [e for e in candidates if any(_within(e.id, a, world) for a in anchor.ids)]
+        if inside:
+            flt = flt.model_copy(
+                update={"exclude": (*flt.exclude, *(e.id for e in candidates if e not in inside))}
+            )
+            candidates = inside
+    owner = _possessor(np, world, speaker, antecedents, excluded) if np.possessor else None
+    if owner is not None and candidates:
+        # "my glasses", "Dad's mug": what is recorded as theirs, else what is nobody else's
+        owned = _owned(candidates, owner, world, view)
+        flt = flt.model_copy(
+            update={"exclude": (*flt.exclude, *(e.id for e in candidates if e not in owned))}
+        )
+        candidates = owned
     narrowed = _narrow(candidates, attributes, view)
     full = flt.model_copy(update={"attributes": attributes})
-    if len(narrowed) > 1 and attributes.get("size") in ("large", "small"):
+    if len(narrowed) < len(candidates):  # the core re-checks with the filter: leave them out
+        left_out = tuple(e.id for e in candidates if e not in narrowed)
+        full = full.model_copy(update={"exclude": (*full.exclude, *left_out)})
+    if (
+        len(narrowed) > 1
+        and attributes.get("size") in ("large", "small")
+        # several labelled "small" are all small: ranking them would pick one the words did not
+        and not any(_labelled(e.id, "size", view) for e in narrowed)
+    ):
         sized = _by_size(narrowed, attributes["size"] == "large", view)
         dropped = tuple(e.id for e in narrowed if e not in sized)
         full = full.model_copy(update={"exclude": (*full.exclude, *dropped)})
@@ -289,6 +356,11 @@ def resolve(
         dropped = tuple(e.id for e in candidates if e not in kept)
         full = full.model_copy(update={"exclude": (*full.exclude, *dropped)})
         narrowed = kept
+    if owner is not None:
+        # the core re-checks with the records it gets: another's drops out, the owner's wins
+        full = full.model_copy(
+            update={"attributes": {**full.attributes, "owner": owner}, "prefer": {"owner": owner}}
+        )
     plural = np.plural or (plural_ok and np.plural)
     if not narrowed:
         status = "virtual" if np.category else "missing"
@@ -298,8 +370,75 @@ def resolve(
         ids = ids[:1]  # "one of the cups": any of them
     status = "found" if len(ids) == 1 or np.plural else "ambiguous"
     return Referent(
-        np.text, ids, np.category, status, full, np.plural, np.adjectives, contents, np.any_one
+        np.text,
+        ids,
+        np.category,
+        status,
+        full,
+        np.plural,
+        np.adjectives,
+        contents,
+        np.any_one,
+        owner=owner if status == "ambiguous" else None,
     )
+
+
+_OWNERSHIP = frozenset(["owned_by", "belongs_to", "occupied_by"])
+
+
+def _possessor(
+    np: NounPhrase,
+    world: WorldState,
+    speaker: str,
+    antecedents: list[str],
+    excluded: tuple[str, ...],
+) -> str | None:
+    """The person a possessive names: the speaker ("my"), someone the command already names
+    ("bring Nana her walker"), or a person called so ("Dad's mug")."""
+    if np.possessor == "$speaker":
+        return speaker
+    people = [e for e in world.entities() if e.kind in _ANIMATE]
+    if np.possessor == "$them":
+        named = [
+            i for i in (*excluded, *antecedents) if i != speaker and any(e.id == i for e in people)
+        ]
+        return named[0] if named else None
+    word = (np.possessor or "").lower()
+    found = [e.id for e in people if word in _person_names(e, world)]
+    return found[0] if len(found) == 1 else None
+
+
+def _person_names(person: Entity, world: WorldState) -> set[str]:
+    """What a person is called: id, name, aliases and what the household calls them."""
+    names = {person.id.lower(), person.name.lower(), *(a.lower() for a in person.aliases)}
+    called = world.value(person.id, "called")
+    if isinstance(called, str):
+        names.add(called.lower())
+    return names
+
+
+def _owned(
+    candidates: list[Entity], owner: str, world: WorldState, view: KnowledgeView
+) -> list[Entity]:
+    """The candidates recorded as the owner's (an ``owner`` record, an ``owned_by`` relation,
+    a name such as "Sam's bedroom"); with none recorded so, those recorded as nobody else's."""
+    person = world.entity(owner)
+    prefixes = {f"{n}'s " for n in _person_names(person, world)} if person is not None else set()
+
+    def whose(e: Entity) -> str | None:
+        fact = view.fact(e.id, "owner")
+        if fact is not None and not fact.absent and isinstance(fact.value, str):
+            return fact.value
+        for r in world.relations(subject=e.id):
+            if r.relation in _OWNERSHIP:
+                return r.object
+        if any(e.name.lower().startswith(p) for p in prefixes):
+            return owner
+        return None
+
+    owners = {e.id: whose(e) for e in candidates}
+    mine = [e for e in candidates if owners[e.id] == owner]
+    return mine or [e for e in candidates if owners[e.id] is None]
 
 
 def _preferred(
@@ -325,13 +464,28 @@ def _modified(
     Returns the survivors and whether a named place does not exist at all."""
     keep = candidates
     for word in modifiers:
+        if word.endswith("'s") or word in _TITLE_WORDS:
+            continue  # "Mrs Okoro's dinner tray": whose it is (the possessor decides), no name
+        level = _LEVELS.get(word)
+        if level is not None:
+            # "the upstairs bathroom": what is on that floor (its own floor, else its room's)
+            keep = [
+                e
+                for e in keep
+                if word in _words_of(e)
+                or _floor(e.id, world) in level
+                or (_floor(e.id, world) is None and _usual_storey(e, word, world, knowledge))
+            ]
+            continue
         category = knowledge.canonical(word)
         if category is not None and knowledge.is_a(category, "place"):
             places = {
                 e.id
                 for e in world.entities()
                 if e.kind == "room" or knowledge.is_a(e.category or e.id, "place")
+                # "the hall light" in the room filed as a hallway: a synonym of its own kind
                 if word in _words_of(e)
+                or (category not in _GENERIC_PLACES and knowledge.canonical(e.category) == category)
             }
             if not places:
                 return [], True
@@ -346,6 +500,44 @@ def _modified(
             continue
         keep = [e for e in keep if word in _words_of(e) or not _qualified(e, knowledge)]
     return keep, False
+
+
+_TITLE_WORDS = frozenset(["mr", "mrs", "ms", "miss", "dr", "mr.", "mrs.", "ms.", "dr."])
+_UPPER = frozenset(["upstairs", "up", "upper", "first", "first floor", "1", "top", "top floor"])
+_LOWER = frozenset(["downstairs", "down", "ground", "ground floor", "0", "lower", "basement"])
+_LEVELS = {"upstairs": _UPPER, "downstairs": _LOWER}
+_FLOOR_ATTRIBUTES = ("floor", "level", "storey")
+
+
+def _usual_storey(entity: Entity, storey: str, world: WorldState, knowledge: Knowledge) -> bool:
+    """With no floor on record, whether the entity's room is usually on that storey (a kitchen
+    downstairs, a bedroom upstairs); a room the table does not place may be on either."""
+    rooms = [r.object for r in world.relations(subject=entity.id, relation="located_in")]
+    words = {w for r in rooms if (room := world.entity(r)) is not None for w in _words_of(room)}
+    if not words:
+        return True
+    usual = set(knowledge.storeys.get(storey, ()))
+    if words & usual:
+        return True
+    others = {w for s, ws in knowledge.storeys.items() if s != storey for w in ws}
+    return not words & others
+
+
+def _floor(entity_id: str, world: WorldState) -> str | None:
+    """The floor the entity is on, as recorded for it or for the room it is in."""
+    seen = {entity_id}
+    frontier = [entity_id]
+    while frontier:
+        current = frontier.pop()
+        for attribute in _FLOOR_ATTRIBUTES:
+            value = world.value(current, attribute)
+            if value is not None:
+                return str(value).strip().lower()
+        for r in world.relations(subject=current):
+            if r.relation in ("located_in", "in", "on", "inside") and r.object not in seen:
+                seen.add(r.object)
+                frontier.append(r.object)
+    return None
 
 
 def _within(entity_id: str, room: str, world: WorldState) -> bool:
@@ -414,6 +606,13 @@ def _narrow(
         ok = True
         for name, value in attributes.items():
             fact = view.fact(e.id, name)
+            described = view.fact(e.id, "position") if name == "side" and fact is None else None
+            if described is not None and not described.absent:
+                # "the pot on the left" of pots whose place is written "front-left burner"
+                words = set(re.split(r"[^a-z]+", str(described.value).lower()))
+                if str(value).lower() not in words:
+                    ok = False
+                continue
             if (
                 fact is not None
                 and not fact.absent
@@ -423,6 +622,12 @@ def _narrow(
         if ok:
             keep.append(e)
     return keep
+
+
+def _labelled(entity_id: str, attribute: str, view: KnowledgeView) -> bool:
+    """Whether the entity's attribute is on record (observed, not a category default)."""
+    fact = view.fact(entity_id, attribute)
+    return fact is not None and not fact.absent and not fact.default
 
 
 _SIZE_MEASURES = (
@@ -476,6 +681,33 @@ def _other_one(
     ids = [e.id for e in matching_entities(flt, KnowledgeView(world, knowledge), knowledge)]
     status = "found" if len(ids) == 1 else "ambiguous" if ids else "missing"
     return Referent(f"other {base.label}", ids, base.category, status, flt)
+
+
+_LEADING_DETERMINERS = re.compile(r"^(?:the|a|an|my|our|your|his|her|their)\s+")
+
+
+def _named_with_place(
+    np: NounPhrase, world: WorldState, excluded: tuple[str, ...]
+) -> Referent | None:
+    """The one thing whose own name is the phrase with its place ("cupboard under the sink",
+    "shelf above the desk"): the name starts with the thing's words and ends with the place's."""
+    assert np.near is not None
+    head = _LEADING_DETERMINERS.sub("", np.text.lower())
+    place = _LEADING_DETERMINERS.sub("", np.near.text.lower())
+    found = [
+        e
+        for e in world.entities()
+        if e.id not in excluded
+        and any(
+            len(n.split()) > len(head.split()) + len(place.split())
+            and n.startswith(head + " ")
+            and n.endswith(" " + place)
+            for n in (e.name.lower() if e.name else "", *(a.lower() for a in e.aliases))
+        )
+    ]
+    if len(found) != 1:
+        return None
+    return Referent(np.text, [found[0].id], found[0].category, status="found")
 
 
 _THIRD_PERSON = frozenset({"him", "her", "he", "she"})
