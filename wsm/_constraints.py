@@ -303,6 +303,14 @@ def _relation_fact(r: Relation) -> Fact:
     )
 
 
+def head_word_is(value: Any, word: Any) -> bool:
+    """Whether a compound text value is, by its head word, ``word``: "borosilicate glass" is
+    glass, "solid oak" is oak."""
+    if not isinstance(value, str) or not isinstance(word, str) or " " not in value.strip():
+        return False
+    return value.strip().lower().rsplit(None, 1)[-1] == word.strip().lower()
+
+
 def matching_entities(
     flt: EntityFilter, world: WorldView, knowledge: Knowledge | None
 ) -> list[Entity]:
@@ -336,6 +344,7 @@ def matching_entities(
         if flt.attributes and any(
             (fact := _known(world, entity.id, a)) is not None
             and _test("eq", fact.value, v) is TriState.FALSE
+            and not head_word_is(fact.value, v)
             for a, v in flt.attributes.items()
         ):
             continue  # known to differ; an unknown attribute might still match

@@ -62,6 +62,7 @@ class _Lookups:
     lineage: dict[str, tuple[str, ...]] = field(default_factory=dict)
     defaults: dict[tuple[str, str], tuple[Any, str] | None] = field(default_factory=dict)
     members: dict[tuple[str, str, tuple[str, ...]], bool] = field(default_factory=dict)
+    narrower: dict[tuple[str, str], str | None] = field(default_factory=dict)
 
 
 class Knowledge(BaseModel):
@@ -100,6 +101,10 @@ class Knowledge(BaseModel):
     """Flags derived from a daily window and the home's clock: ``flags`` maps a flag
     (``in_quiet_hours``) to the attributes a rule may give its window under ("22:00-07:00"),
     ``clock`` the attributes a clock record gives the local time under ("23:40")."""
+    owner_marks: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Records and labels that say whose a thing is, by the attribute derived from them
+    (``owner``: an envelope's ``addressee``, a box's ``sticky_note`` "JONAS - DON'T EAT"): the
+    one person the text names by id or name is the owner, read when no owner is on record."""
     storeys: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Storey words ("downstairs", "upstairs") and the room words usually on that storey: "the
     downstairs lights" are those in the kitchen, hall or living room, not the bedroom's."""
@@ -215,6 +220,23 @@ class Knowledge(BaseModel):
                 cache[key] = hit
         return hit
 
+    def narrower(self, category: str, name: str) -> str | None:
+        """The kind a thing's name says that is narrower than its category ("petrol
+        lawnmower", filed as a lawn mower: the petrol-engined one), else ``None``. Memoised."""
+        cache = self._lookups.narrower
+        key = (category, name)
+        hit = cache.get(key, _MISSING)
+        if hit is not _MISSING:
+            return hit  # type: ignore[return-value]
+        own = self.canonical(category)
+        named = self.classify(name) if name else None
+        # a category the table does not know says nothing: the name says what it is
+        narrower = named is not None and (own is None or (named != own and self.is_a(named, own)))
+        found = named if narrower else None
+        if len(cache) < 50_000:
+            cache[key] = found
+        return found
+
     def is_a(self, category: str, ancestor: str) -> bool:
         """True when ``category`` is ``ancestor`` or a kind of it."""
         return ancestor in self.ancestors(category)
@@ -295,6 +317,7 @@ class Knowledge(BaseModel):
             kinship=self.kinship,
             storeys=self.storeys,
             time_windows=self.time_windows,
+            owner_marks=self.owner_marks,
         )
 
 
@@ -336,6 +359,19 @@ def _with_coloured_parts(adjectives: dict[str, Any], parts: Mapping[str, str]) -
     return out
 
 
+_WORD = re.compile(r"[a-z0-9]+")
+
+
+def _person_names(name: str) -> tuple[str, ...]:
+    """A person's full name, its first and last words, and a name given in brackets ("Grandad
+    (Walter)": "grandad", "walter"); a label that names two people says nothing."""
+    words = _WORD.findall(name.lower())
+    if not words:
+        return ()
+    inner = [i.strip() for i in re.findall(r"\(([^)]*)\)", name.lower()) if i.strip()]
+    return tuple(dict.fromkeys([" ".join(words), words[0], words[-1], *inner]))
+
+
 _CLOCK = re.compile(r"^\d{1,2}:\d{2}(?::\d{2})?$")
 _WINDOW = re.compile(r"^(\d{1,2}:\d{2})\s*(?:-|–|to|until)\s*(\d{1,2}:\d{2})$")
 
@@ -371,6 +407,33 @@ class KnowledgeView:
         return {r.object for r in self.relations() if r.subject == entity_id} | {
             r.subject for r in self.relations() if r.object == entity_id
         }
+
+    def _marked_owner(self, entity_id: str, attribute: str) -> Fact | None:
+        """Whose a thing is by its address or label: the one person the text names."""
+        for mark in self.knowledge.owner_marks[attribute]:
+            seen = self._world.fact(entity_id, mark)
+            if seen is None or seen.absent or not isinstance(seen.value, str):
+                continue
+            words = set(_WORD.findall(seen.value.lower()))
+            text = " ".join(_WORD.findall(seen.value.lower()))
+            named = {
+                e.id
+                for e in self._world.entities()
+                if e.kind == "person"
+                and (
+                    e.id.lower() in words
+                    or any(f" {n} " in f" {text} " for n in _person_names(e.name))
+                )
+            }
+            if len(named) == 1:
+                return seen.model_copy(
+                    update={
+                        "attribute": attribute,
+                        "value": next(iter(named)),
+                        "source": f"{mark}:{seen.value}",
+                    }
+                )
+        return None
 
     def _time_to_limit(self, entity_id: str, attribute: str) -> Fact | None:
         """Minutes until a level reaches its limit at the rate it changes, from what is seen."""
@@ -455,10 +518,24 @@ class KnowledgeView:
         is taken, at the time the last dose was read."""
         dosing = self.knowledge.dosing
         last = self._first(entity_id, dosing.get("last", ()))
+        entity = self._world.entity(entity_id)
+        if last is None and entity is not None:
+            # a care log keeps the last dose on the person, under the medicine's name
+            stem = record_stem(entity)
+            names = [f"{stem}_{name}" for name in dosing.get("last", ())]
+            last = next(
+                (
+                    found
+                    for person in self._world.entities()
+                    if person.kind == "person"
+                    and (found := self._first(person.id, names)) is not None
+                ),
+                None,
+            )
         often = self._first(entity_id, dosing.get("frequency", ()))
         if last is None or often is None or not isinstance(last.value, str):
             return None
-        interval = dosing.get("intervals", {}).get(str(often.value).strip().lower())
+        interval = _interval(str(often.value), dosing.get("intervals", {}))
         try:
             given = datetime.datetime.fromisoformat(last.value.strip())
         except ValueError:
@@ -508,9 +585,14 @@ class KnowledgeView:
         if attribute in self.knowledge.time_to_limit:
             return self._time_to_limit(entity_id, attribute) or observed
         if self.knowledge.dosing and attribute == self.knowledge.dosing.get("attribute"):
-            return self._dose_due(entity_id, attribute) or observed
+            due = self._dose_due(entity_id, attribute)
+            if due is not None:
+                return due
+            # else a dispenser's own word for it ("evening_dose_status: due"), below
         if attribute in self.knowledge.time_windows.get("flags", {}):
             return self._in_window(entity_id, attribute) or observed
+        if attribute in self.knowledge.owner_marks:
+            return self._marked_owner(entity_id, attribute) or observed
         for dated in self.knowledge.expiry.get(attribute, ()):
             date = self._world.fact(entity_id, dated)
             if date is not None and not date.absent and _passed(date):
@@ -554,13 +636,36 @@ class KnowledgeView:
                 found = self._mixture(contents, attribute)
             if found is not None:
                 return _default_fact(entity_id, attribute, found[0], f"contents:{contents}")
-        found = self.knowledge.default(entity.category or entity.id, attribute)
+        category = entity.category or entity.id
+        if entity.name:  # a name that says a narrower kind says more ("petrol lawnmower")
+            category = self.knowledge.narrower(category, entity.name) or category
+        found = self.knowledge.default(category, attribute)
         if found is None:
             return observed
         return _default_fact(entity_id, attribute, *found)
 
 
 _MIXTURE_SPLIT = re.compile(r"\s*(?:,|\bwith\b|\band\b|\bplus\b|&)\s*")
+
+
+def record_stem(entity: Entity) -> str:
+    """How records name a thing as part of an attribute ("paracetamol" → ``paracetamol_…``)."""
+    return re.sub(r"[^a-z0-9]+", "_", (entity.name or entity.id).lower()).strip("_")
+
+
+_GAP_HOURS = re.compile(r"\b(?:every|at least|minimum of|min\.?) (\d+) ?(?:hours?|hrs?|h)\b")
+
+
+def _interval(text: str, intervals: Mapping[str, Any]) -> Any:
+    """The interval a frequency gives: an exact entry, else the least gap a label states ("at
+    least 4 hours apart"), else an entry the text contains ("… four times a day")."""
+    said = text.strip().lower()
+    if said in intervals:
+        return intervals[said]
+    gap = _GAP_HOURS.search(said)
+    if gap is not None:
+        return int(gap.group(1))
+    return next((intervals[k] for k in sorted(intervals, key=len, reverse=True) if k in said), None)
 
 
 def _mixture_parts(contents: str) -> list[str]:

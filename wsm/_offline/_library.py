@@ -93,6 +93,9 @@ class Applicability(_Spec):
     policy: dict[str, Any] = Field(default_factory=dict)
     """Applies only where a house rule has these attributes (``"domain": "care"``: a care
     setting, where each resident's care plan governs food and drink)."""
+    same_as: str = ""
+    """Applies only if the filler is also this other role's filler (with ``negate``: is not):
+    fetching something from Nana's room for Nana herself needs nobody else's say-so."""
     negate: bool = False
 
 
@@ -137,6 +140,9 @@ class NearbySpec(_Spec):
     same_room: bool = False
     """Also what is in the same room as the filler (or as any of several fillers): the person
     in the kitchen whose light is to go off."""
+    in_room: bool = False
+    """Also what is in the filler's room, the speaker's own included: the feeder in the
+    kitchen where the cat is."""
 
 
 class PreconditionSpec(_Spec):

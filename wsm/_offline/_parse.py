@@ -85,6 +85,12 @@ _QUANTIFIED = re.compile(
     r"|a bit|a little|a piece|a slice|a drop|a splash) of "
     r"(?:the |my |your |these |those |this |that |his |her |our |their )?(.+)$"
 )
+# "a plate of the potato salad", "a portion of the lasagne": a serving of the food itself
+_SERVING = re.compile(
+    r"^(?:a|an|another|one more) (?:plate|plateful|portion|serving|helping|spoonful|scoop"
+    r"|dollop|dish|bit) of "
+    r"(?:the |my |your |these |those |this |that |his |her |our |their )?(.+)$"
+)
 _SPATIAL_RE = re.compile(r"(?<=\S)\s+(" + "|".join(re.escape(m) for m in _SPATIAL) + r")\s+(.+)$")
 _PLACES = "|".join(re.escape(m) for m in _SPATIAL)
 # "the remote that's on the table", "the lights down in the basement": a relative copula or a
@@ -103,6 +109,9 @@ _CONTRAST = re.compile(r"(?:,\s*|\s+)(?:but not|not|rather than|instead of)\s+(.
 _MODE = re.compile(
     r"(?:\s*,\s*|\s+(?:on|with|using)\s+)((?:the |a |an |my |your |our )?(?:[\w'-]+ ){0,3}?"
     r"(?:program|programme|cycle|wash|mode)s?)$"
+    # "start it on high", "run the dryer on low heat": a setting level, also a mode
+    r"|\s+on\s+((?:the )?(?:high|low|medium|max|maximum|full|gentle|delicate|eco|quick|normal)"
+    r"(?: (?:heat|power|speed|setting|spin|temperature|temp))?)$"
 )
 _SENTENCE_SPLIT = re.compile(
     # not after a title ("mr. okafor's pills"): an abbreviation does not end a sentence
@@ -223,21 +232,35 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     unmapped: list[str] = []
     mentions: list[NounPhrase] = []
     addresses: list[str] = []
+    remarks: list[str] = []
+    topics: list[str] = []
     for sentence in _timed(_sentences(clean), library):
         sentence = sentence.strip(" .!?;,\"'")
         if not sentence:
             continue
         sentence, found = _needs(sentence, library)
         purposes.extend(found)
-        if not sentence:
-            continue
+        if not sentence or _only_filler(sentence, library):
+            continue  # "… . when you get a sec": how or when the command before is to be done
         parts = _clauses(sentence, library, knowledge)
         for k, part in enumerate(parts):
             clause = _clause(part, library, knowledge)
             if clause is None:
                 # "ugh it's way too loud": a remark after an interjection is still a remark
-                if _is_statement(part) or _is_statement(_strip_polite(part, library)[0]):
+                bare, stripped = _strip_polite(part, library)
+                if _is_statement(part) or _is_statement(bare):
                     mentions.extend(_mentions(part, knowledge))
+                    continue
+                if _is_remark(bare, stripped, library, knowledge):
+                    # "plates are piling up": context, if a command is said beside it; said
+                    # alone, it is asked about
+                    remarks.append(part)
+                    if not clauses:  # a remark after the command is no antecedent of its "it"
+                        mentions.extend(_mentions(bare, knowledge))
+                    continue
+                if _is_topic(bare, library, knowledge):
+                    topics.append(part)  # "the old milk - can you bin it?": what "it" is
+                    mentions.extend(_mentions(bare, knowledge))
                     continue
                 introduces = k + 1 < len(parts) and _is_statement(parts[k + 1])
                 if introduces and _is_address(part, library):
@@ -248,13 +271,26 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
                 clauses.append(clause)
     if not clauses:
         unmapped.extend(addresses)  # with no request at all, it may have been one after all
+        if not purposes:  # "brr, it's freezing. kids are asleep": the complaint is the request
+            unmapped.extend(remarks)
+    if topics and not any(np.pronoun in _PRONOUNS for c in clauses for np in c.roles.values()):
+        unmapped.extend(topics)  # a noun phrase nothing later refers back to: asked about
     for clause in clauses:
         if clause.purpose is None and purposes:
             clause.purpose = purposes[0]
     return ParsedInstruction(clauses, purposes, unmapped, mentions)
 
 
-_RUN_ON = re.compile(r"(?<=[a-z0-9])\s+(?=(?:im|i'm|i am|ive|i've|we're|we are|theres)\s+[a-z])")
+_RUN_ON = re.compile(
+    r"(?<=[a-z0-9])\s+(?=(?:im|i'm|i am|ive|i've|we're|we are|theres|i|he's|she's|they're|hes"
+    r"|shes|theyre)\s+[a-z])"
+)
+# "can i have the salt", "where do i put it", "and i'll dry them": "i" after these carries on
+_JOINS_SUBJECT_WORDS = (
+    "can could may might shall should would will do does did and or but than as let know "
+    "think hope guess wish"
+)
+_JOINS_SUBJECT = frozenset(_JOINS_SUBJECT_WORDS.split())
 _REPORTING = re.compile(r"^(?:tell|say|text|message|ask|remind|let|write|shout|announce|call)\b")
 
 
@@ -270,7 +306,13 @@ def _sentences(text: str) -> list[str]:
             continue
         out.append(pieces[0])
         for piece in pieces[1:]:
-            if out[-1].rsplit(None, 1)[-1] in _SUBORDINATORS:
+            last = out[-1].split()[-3:]
+            if (
+                last[-1] in _JOINS_SUBJECT
+                # "wake me if im asleep", "tell me what medication she's on": one sentence
+                or last[-1] in _SUBORDINATORS
+                or any(w in _QUESTION_WORDS for w in last)
+            ):
                 out[-1] = f"{out[-1]} {piece}"  # "wake me if im asleep": one sentence
             else:
                 out.append(piece)
@@ -301,6 +343,7 @@ _SUBORDINATORS = frozenset(
     (
         *("if", "when", "while", "because", "cause", "as", "since", "unless", "until", "till"),
         *("before", "after", "that", "so", "where", "once", "whether", "what", "how"),
+        *("who", "why", "which", "whose"),  # "he won't say who hes texting": one remark
     )
 )
 
@@ -366,6 +409,9 @@ _TITLES = frozenset({"mr.", "mrs.", "ms.", "dr.", "mr", "mrs", "ms", "dr"})
 _NAMED_SUBJECT = re.compile(r"^(?!(?:it|that|this|there|what|who|he|she|let)')[a-z]+'s\s")
 
 
+_VAGUE_PLACES = frozenset(["place", "house", "home", "flat", "mess", "stuff", "things"])
+
+
 def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
     """The known things a statement names, in order ("i'm finished with the iron": the iron)."""
     words = _CONTRACTION.sub("", statement).split()
@@ -388,6 +434,9 @@ def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
     out: list[NounPhrase] = []
     i = 0
     while i < len(words):
+        if words[i] in _VAGUE_PLACES:
+            i += 1  # "the place is a mess": no particular thing a later "it" could mean
+            continue
         for n in range(min(knowledge.max_words, len(words) - i), 0, -1):
             phrase = " ".join(words[i : i + n])
             if (
@@ -437,26 +486,149 @@ def _is_statement(part: str) -> bool:
     return bool(_STATEMENT.match(part))
 
 
+# a finite verb or copula: after a subject, the piece describes rather than commands
+_FINITE_WORDS = (
+    "is are was were am has have had isn't aren't wasn't weren't hasn't haven't keeps kept "
+    "looks seems smells feels sounds gets got makes goes went came comes needs wants won't "
+    "can't don't doesn't didn't will would should could might must may can look seem smell "
+    "feel need want"
+)
+_FINITE = frozenset(_FINITE_WORDS.split())
+_CONTRACTED = re.compile(r"^[a-z0-9]+'(?:s|re|ve|ll|d)$")
+_QUESTION_WORDS = frozenset(["where", "what", "who", "how", "when", "why", "which", "whose"])
+# what cannot follow an imperative's verb inside a subject: "blitz the smoothie", "do it"
+_OBJECT_OPENERS = _DETERMINERS | _PRONOUNS | frozenset(["me", "us", "him", "her", "you"])
+_FRAGMENT_OPENERS = frozenset(
+    ["in", "out", "here", "there", "so", "too", "such", "what", "how", "over", "up", "down"]
+)
+
+
+_STATE_WORDS_TEXT = (
+    "nearly almost still already not on in at out back here home so too really very all just "
+    "gone been ready done"
+)
+_STATE_WORDS = frozenset(_STATE_WORDS_TEXT.split())
+_EXCLAMATION = re.compile(r"^(?:what an?|such an?)\s+\w")
+_TIME_NOUNS = frozenset(["day", "week", "morning", "night", "evening", "afternoon", "weekend"])
+_PLAIN_ADJECTIVES = frozenset(["long", "busy", "lovely", "tired", "great", "hard", "mad", "bad"])
+
+
+def _describing(word: str, knowledge: Knowledge, after_interjection: bool) -> bool:
+    """A word that describes (an adjective, a participle, a degree or a time; after an
+    interjection also a known thing), never one that could be an unknown verb: what a verbless
+    exclamation is made of. Without an interjection a known thing does not count, so "the
+    lamp." alone stays a phrase to ask about."""
+    return (
+        word in knowledge.adjectives
+        or word in _DEGREE_WORDS
+        or word in _TIME_NOUNS
+        or word in _PLAIN_ADJECTIVES
+        or word in _VAGUE_PLACES
+        or word.endswith(("ed", "ly", "y"))
+        or (after_interjection and (word in _DETERMINERS or knowledge.canonical(word) is not None))
+        or (word in ("this", "that") and not after_interjection)
+    )
+
+
+def _is_topic(part: str, library: ActionLibrary, knowledge: Knowledge) -> bool:
+    """A noun phrase said on its own before a command that refers back to it ("the leftover
+    pizza in the fridge - can you chuck it out?"): a determiner, then no verb at all."""
+    words = part.split()
+    if len(words) < 2 or words[0] not in _DETERMINERS - {"that", "this", "all", "any"}:
+        return False
+    heads = library.verb_heads()
+    if len(words) > 8 or any(
+        _base(w) in heads or w in _FINITE or _CONTRACTED.match(w) or w in _TAIL_OPENERS - TAIL_PREPS
+        for w in words[1:]
+    ):
+        return False
+    return not noun_phrase(part, knowledge).conjuncts
+
+
+def _is_remark(part: str, stripped: bool, library: ActionLibrary, knowledge: Knowledge) -> bool:
+    """A piece that describes the situation rather than commanding: a subject followed by a
+    finite verb or copula ("plates are piling up", "2 mins is fine", "the air's so dry in
+    there"), or, after an interjection, a fragment with no verb ("brr, in here"). A piece shaped
+    like an imperative — a first word that could be a verb, then its object ("blitz the
+    smoothie stuff", "do the floor") — is not: an unknown verb is asked about."""
+    words = part.split()
+    if not words:
+        return stripped
+    heads = library.verb_heads()
+    if stripped and words[0] in _FRAGMENT_OPENERS and not any(_base(w) in heads for w in words):
+        return True  # "brr, in here", "ugh, so cold": an exclamation
+    if _EXCLAMATION.match(part) and not any(_base(w) in heads for w in words):
+        return True  # "what a day", "such a mess"
+    if any(_base(w) in heads for w in words[:1]):
+        return False  # "tidy", "wash up": a verb of the library, a command we could not read
+    if len(words) <= 3 and all(_describing(w, knowledge, stripped) for w in words):
+        return True  # "ugh, so tired", "long day", "this place": a verbless exclamation
+    if (
+        len(words) > 1
+        and words[0].endswith("s")
+        and knowledge.canonical(words[0][:-1]) is not None
+        and (words[1] in _STATE_WORDS or words[1] in knowledge.adjectives)
+    ):
+        return True  # "dinners nearly ready", "mums on her way": "'s" written without its "'"
+    for k, word in enumerate(words[:4]):
+        if (
+            k > 1
+            and words[0] in _DETERMINERS
+            and word.endswith("s")
+            and not word.endswith("ss")
+            and knowledge.canonical(word) is None
+            and word not in heads
+        ):
+            return not any(w in _OBJECT_OPENERS for w in words[1:k])  # "the game starts soon"
+        if _CONTRACTED.match(word):
+            nxt = words[k + 1] if k + 1 < len(words) else ""
+            if word.split("'")[0] in _QUESTION_WORDS or word.startswith("let'"):
+                return False  # "where's the remote?": a question, asked back
+            if word.endswith("'s") and (
+                knowledge.canonical(nxt) is not None or nxt in knowledge.adjectives
+            ):
+                continue  # "nana's room": a possessive, the subject goes on
+            finite = True
+        else:
+            finite = k > 0 and word in _FINITE
+        if not finite:
+            continue
+        if k > 1 and _base(words[0]) in heads:
+            return False  # "check the door is locked": a command about a state
+        return not any(w in _OBJECT_OPENERS for w in words[1:k])
+    return False
+
+
 def _clauses(sentence: str, library: ActionLibrary, knowledge: Knowledge) -> list[str]:
     """Split at "and", "then", "but" and commas, where a new command starts; elsewhere keep the
     separator ("the cup and the bowl", "put it down, not on the table")."""
     parts = _CLAUSE_SPLIT.split(sentence)
     out: list[str] = []
+    serial = False
     for k in range(0, len(parts), 2):
         piece = parts[k].strip(" ,")
         if not piece:
             continue
         separator = parts[k - 1] if k else ""
         stripped = _strip_polite(piece, library)[0]
-        if not stripped:
-            continue  # "actually, …", "ok, …": nothing but an interjection
+        if not stripped or (out and _only_filler(piece, library)):
+            continue  # "actually, …", "ok, …", "…, would you asap": nothing but an interjection
+        if stripped in _SERIAL_VERBS and k + 1 < len(parts) and parts[k + 1].strip() == "and":
+            serial = True  # "go and spray the weeds", "come and get it": one command, not two
+            continue
+        after_serial, serial = serial, False
         described = out and _is_statement(out[-1]) and _only_adjectives(stripped, knowledge)
-        if described or (out and _continues_noun_phrase(stripped, library, knowledge)):
+        carries = out and _continues_noun_phrase(stripped, library, knowledge)
+        if not after_serial and (described or carries):
             # "he likes it nice and warm": a describing word carries on the remark
             out[-1] = f"{out[-1]}{separator}{piece}"
         else:
             out.append(piece)
     return out
+
+
+_SERIAL_VERBS = frozenset(["go", "come", "nip", "pop", "run", "hurry", "try", "go on", "quickly"])
+"""A motion verb before "and" + a verb ("go and fetch it"): how the next command is said."""
 
 
 def _only_adjectives(piece: str, knowledge: Knowledge) -> bool:
@@ -475,6 +647,8 @@ def _continues_noun_phrase(piece: str, library: ActionLibrary, knowledge: Knowle
         return True  # "…and water": a thing, even where the word can also be a verb
     if _starts_with_verb(piece, library) or _is_statement(piece):
         return False
+    if _is_remark(piece, False, library, knowledge):
+        return False  # "…, 2 mins is fine", "…, the telly's so loud": a remark of its own
     first = piece.split()[0]
     if first in _DETERMINERS or first in _PRONOUNS or first in ("other", "another", "not"):
         return True
@@ -528,11 +702,14 @@ def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
                 changed = stripped = True
                 break
     text = _TRAILING_POLITE.sub("", _TRAILING_ENDEARMENT.sub(r"\1", text))
+    if text != (text := _TRAILING_ENDEARMENT.sub(r"\1", text)):
+        text = _TRAILING_POLITE.sub("", text)  # "buzz me in love pls": the endearment too
     return text.strip(" ,"), stripped
 
 
 _TRAILING_ENDEARMENT = re.compile(
-    r"\b(in|up|on|off|out|down|over|round|back|me|us|it|him|her|them|please|thanks),?\s+(?:love"
+    r"\b(in|up|on|off|out|down|over|round|back|me|us|it|him|her|them|please|thanks|cheers|ta"
+    r"|thx),?\s+(?:love"
     r"|dear|darling"
     r"|sweetheart|hun|mate|pet)\s*$"
 )
@@ -543,8 +720,33 @@ _TRAILING_POLITE = re.compile(
     r"(?:\s*(?:,\s*)?\b(?:please|pls|plz|for me|now|right now|cheers|ta|thx|ty"
     # a tag question ("pop the kettle on would you"): politeness, not part of the object
     r"|would you|will you|could you|can you|would u|will u|can u|yet|just yet|for now"
-    r"|thanks|thank you)(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?){1,2}\s*$"
+    r"|thanks|thank you|thank u|thanku"
+    # a sign-off: a laugh or a kiss ("… lol", "… x")
+    r"|lol|lmao|haha|hehe|ha|x|xx|xxx)(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?){1,3}"
+    r"\s*$"
 )
+
+
+_DEICTIC = re.compile(r"^(?:(?:out|in|up|down|over|round|back) )?(?:here|there)$")
+
+
+def _only_filler(part: str, library: ActionLibrary) -> bool:
+    """A piece with nothing but politeness and modifiers of the command ("would you when you
+    get a sec", "please asap", "love x"): how or when, said after the command, not a command."""
+    text = part.strip(" ,.!?")
+    if not text:
+        return False
+    while text:
+        before = text
+        when = _TRAILING_WHEN.search(f"_ {text}")
+        if (when is not None and when.start() == 1) or _DEICTIC.match(text):
+            return True  # the whole piece is when or how ("no rush"), or "out here"
+        if when is not None:
+            text = text[: when.start() - 2]
+        text = _strip_polite(text, library)[0]
+        if text == before:
+            return False
+    return True
 
 
 _IRREGULAR = {
@@ -605,6 +807,43 @@ _TRAILING_DEGREE = re.compile(
 )
 
 
+_TIME = (
+    r"(?:\d{1,2}(?:[:.]\d\d)?(?:\s*(?:am|pm|o'?clock))?|noon|midday|midnight|lunch(?:time)?"
+    r"|dinner(?:time)?|tea(?:time)?|bedtime|tonight|tomorrow|later|the morning|the evening"
+    r"|(?:next )?(?:mon|tues|wednes|thurs|fri|satur|sun)day|the weekend|next week)"
+)
+# "tell me what she wrote", "tell us what it says": what something written says, read out
+_WHAT_IT_SAYS = re.compile(
+    r"^(?:tell|read)\s+(me|us)\s+what\s+((?:the|my|his|her|their|your|this|that)\s+[a-z]+"
+    r"|[a-z]+)\s+(wrote|writes|has written|had written|says|said|put)\b"
+    r"(?:\s+(?:about|to|in|on)\b.*)?$"
+)
+# "Leo's tablet stays in the drawer", "the telly stays off": a standing decision, said as a
+# statement, is a request to keep it so
+_STAYS = re.compile(
+    r"^(?P<np>(?:the|my|our|your|his|her|their|[a-z]+'s)\s.+?|it|that|this)\s+(?:stays"
+    r"|stay|is staying|remains|has to stay|must stay|should stay|needs to stay|is to stay)"
+    r"\s+(?P<rest>(?:in|on|off|inside|out|put|shut|closed|open|where)\b.*)$"
+)
+_TRAILING_WHEN = re.compile(
+    r"(?<=\S)(?:\s*,)?\s+(?:(?:real |really |nice and |very )?quick(?:ly)?|asap|straight away"
+    r"|right away|immediately|in a (?:bit|sec|second|minute|min|mo|moment|jiffy|while|tick)"
+    r"|in (?:a few|two|five|ten|\d+) (?:minutes|mins|min|secs|seconds)"
+    r"|(?:till|until|til|by) " + _TIME + r"|(?:at|around|about) \d{1,2}(?:[:.]\d\d)?\s*(?:am|pm"
+    r"|o'?clock)|(?:at|around) (?:noon|midday|midnight|bedtime|teatime|lunchtime)"
+    r"|when(?:ever)? you (?:get|have|find) a (?:sec|second|minute|min|mo|moment|chance)"
+    r"|when(?:ever)? (?:you|u)(?:'re| are|re|r)? (?:can|free|ready|done)|if (?:you|u) can"
+    r"|if you don't mind|if you dont mind|if you get a (?:sec|chance|minute)|later(?: on)?"
+    r"|if poss(?:ible)?|if (?:that's|thats|that is|it's|its) (?:ok|okay|alright|all right|fine)"
+    r"|whenever|no rush|no hurry|tonight|today"
+    r"|this (?:morning|afternoon|evening)|first thing(?: tomorrow)?|again|as well|too"
+    r"|for (?:a (?:bit|while|sec|second|minute|min|mo|moment)|a few (?:minutes|mins)))$"
+)
+"""A trailing modifier of the whole command ("quickly", "till 5", "in a bit", "when you get a
+sec"): when or how, never part of the last noun phrase. A role's own quantity ("set a timer
+for 20 minutes", "set it to 21") is kept."""
+
+
 def _before_head(text: str, position: str) -> str:
     """ "the pot" + "left": "the left pot" (after any determiner)."""
     words = text.split()
@@ -613,6 +852,9 @@ def _before_head(text: str, position: str) -> str:
 
 
 _KEPT_FOR = re.compile(r" for (?:me|us|him|her|them)$")
+_SIGN_OFF = re.compile(
+    r"(?:\s*,?\s*\b(?:please|pls|plz|lol|lmao|haha|x|xx|xxx|thanks|thank you|cheers|ta|thx))+\s*$"
+)
 _WHEN_LATER = re.compile(
     r"\s+(?:when|once|as soon as|whenever)\s+(?:he|she|they|it|you|we|i|the\s+\w+)(?:'\w+)?\s+\w.*$"
 )
@@ -624,7 +866,20 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         text = "nobody " + text[7:]  # "no one open the door": not the interjection "no"
     raw = text.strip(" ,")
     text, _ = _strip_polite(text, library)
+    if (stays := _STAYS.match(text)) is not None:
+        text = f"keep {stays.group('np')} {stays.group('rest')}"
+    says = _WHAT_IT_SAYS.match(text)
+    subject = says.group(2) if says is not None else ""
+    # what someone said is not something written
+    heard = says is not None and says.group(3) in ("says", "said") and subject.isalpha()
+    if says is not None and not (heard and subject != "it"):
+        # "tell me what she wrote about me", "tell me what the letter says": read it out
+        written = subject if " " in subject else "it"
+        text = f"read {written} to {says.group(1)}"
     text = _POSITION_AHEAD.sub(r"\1 \3 \2", text)  # "the pot on the left off the heat"
+    while (when := _TRAILING_WHEN.search(text)) is not None:
+        # "pass the remote asap, ta", "put the lamp on quickly please": when, not what
+        text = _strip_polite(text[: when.start()], library)[0]
     text = _TRAILING_DEGREE.sub("", text)  # "turn it down a bit": how far, not what
     negated = prohibited
     for negation in _NEGATIONS:
@@ -642,15 +897,22 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         excluded = [noun_phrase(contrast.group(1), knowledge)]
         text = text[: contrast.start()].strip(" ,")
     mode = _MODE.search(text)
+    mode_text = None
     if mode is not None and mode.start() > 0:
         text = text[: mode.start()].strip(" ,")
+        mode_text = mode.group(1) or mode.group(2)
     instrument: str | None = None
     used = re.match(r"^(?:use|using)\s+(.+?)\s+to\s+(.+)$", text)
     if used:
         instrument, text = used.group(1), used.group(2)
     text = _WHEN_LATER.sub("", text)  # "let him in when he gets here": when, not what
     text = _light_verb(text, library)
+    text = _chore_do(text, knowledge)
+    text = _AWAY_INTO.sub(r"put \1 \2 ", text)  # "tidy the iron away into the cupboard"
     variants = [text]
+    raw = _SIGN_OFF.sub("", raw)
+    while (when := _TRAILING_WHEN.search(raw)) is not None:
+        raw = _SIGN_OFF.sub("", raw[: when.start()])  # "open the door for me quickly pls"
     kept = _KEPT_FOR.search(raw)
     if kept is not None and not text.endswith(kept.group(0)):
         variants.append(text + kept.group(0))  # "open the door for me": a verb phrase's "for"
@@ -691,7 +953,7 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
             negated=negated,
             purpose=purpose,
             excluded=excluded,
-            mode=mode.group(1) if mode is not None and mode.start() > 0 else None,
+            mode=mode_text,
         )
         if best is None or score > best[0]:
             best = (score, clause)
@@ -701,6 +963,24 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
 _LIGHT_VERB = re.compile(
     r"^give\s+(.+?)\s+(?:a|an)\s+(?:quick\s+|good\s+|light\s+|little\s+|proper\s+)?([a-z]+)\b(.*)$"
 )
+
+
+# "tidy the iron away into the cupboard": putting it there (a place of its own, unlike "put away")
+_AWAY_INTO = re.compile(r"^(?:tidy|clear|store|pack|put) (.+?) away (into|in|inside|onto|on) ")
+_DO_CHORE = re.compile(r"^do (the|my|your|our|this|that|these|those) (.+)$")
+_CHORE_KINDS = ("floor", "surface", "window", "room", "water_fixture", "fixture", "appliance")
+
+
+def _chore_do(text: str, knowledge: Knowledge) -> str:
+    """ "Do the kitchen floor", "do the windows": cleaning a surface, a fixture or a room, the
+    light verb "do" with a thing that is cleaned (not "do a little dance")."""
+    m = _DO_CHORE.match(text)
+    if m is None:
+        return text
+    kind = knowledge.classify(m.group(2))
+    if kind is None or not any(knowledge.is_a(kind, k) for k in _CHORE_KINDS):
+        return text
+    return f"clean {m.group(1)} {m.group(2)}"
 
 
 def _light_verb(text: str, library: ActionLibrary) -> str:
@@ -811,6 +1091,28 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
 _STRAY_DIRECTION = re.compile(r"\s(?:into|onto)\s")
 
 
+def _takes_things(category: str, knowledge: Knowledge) -> bool:
+    """Whether things of ``category`` take things put in them by default (a dryer, a car)."""
+    if knowledge.is_a(category, "place") or knowledge.kind_of(category) == "room":
+        return False  # a room is somewhere to go ("move it into her room"), not a receptacle
+    found = knowledge.default(category, "holds_items")
+    return found is not None and found[0] is True
+
+
+_STRAY_PARTICLES = frozenset(["out", "away", "up", "back"])
+
+
+def _on_a_player(spec: ActionSpec, roles: dict[str, NounPhrase], knowledge: Knowledge) -> bool:
+    """Whether another role of this reading names a device of its categories (the TV)."""
+    return any(
+        np.category is not None
+        and (other := spec.roles.get(role)) is not None
+        and "media" not in other.categories
+        and any(knowledge.is_a(np.category, c) for c in other.categories)
+        for role, np in roles.items()
+    )
+
+
 def _score(
     spec: ActionSpec, roles: dict[str, NounPhrase], knowledge: Knowledge, verb_len: int, late: bool
 ) -> float | None:
@@ -821,11 +1123,23 @@ def _score(
     for role, np in roles.items():
         if _STRAY_DIRECTION.search(np.text):
             score -= 2.0  # "empty the bucket into the sink": a reading with no role for "into"
+        if np.text.split(" ", 1)[0] in _STRAY_PARTICLES and " " in np.text:
+            score -= 2.0  # "chuck out the cake in the fridge": "out" is the verb's, not the cake's
         role_spec = spec.roles.get(role)
+        if (
+            role_spec is not None
+            and np.category is None
+            and not np.conjuncts
+            and "media" in role_spec.categories
+            and _on_a_player(spec, roles, knowledge)
+        ):
+            score += 1.0  # "put paw patrol on the tv": a title nobody knows is something to play
         if role_spec is None or not role_spec.categories or np.category is None:
             continue
         if any(knowledge.is_a(np.category, c) for c in role_spec.categories):
             score += 2.0
+        elif "container" in role_spec.categories and _takes_things(np.category, knowledge):
+            score += 2.0  # "toss the sheets in the dryer": an appliance that takes a load
         else:
             score -= 1.5 if role_spec.object else 1.0
     return score + 0.5 * len(roles)
@@ -940,9 +1254,64 @@ _ALONG_WITH = re.compile(r"\s+(?:in\s+)?with\s+(?:her|him|them|me|us)$")
 
 
 _PRONOUN_PARTICLE = re.compile(
-    r"^(it|them|this|that|these|those|him|her)\s+(?:out|back|over|along|round|around|across"
-    r"|outside|inside|downstairs|upstairs|up|down|in|through)$"
+    r"^(it|them|this|that|these|those|him|her)\s+(?:(?:out|back|over|along|round|around|across"
+    r"|outside|inside|downstairs|upstairs|up|down|in|through)(?:\s+(?:here|there))?|here|there)$"
 )
+# "run the hoover in the hallway": a phrase that opens with a preposition names its place
+_LEADING_PREPS = frozenset(["in", "round", "around", "through", "along", "across", "inside"])
+# a trailing direction, deictic or adverb is not part of the thing ("pop it back", "the mug too")
+_TRAILING_ADVERBS_WORDS = (
+    "back away up down upstairs downstairs through across along round in over out here "
+    "there too again now then later asap first instead anyway though"
+)
+_TRAILING_ADVERBS = frozenset(_TRAILING_ADVERBS_WORDS.split())
+# words that cannot carry on a noun compound: where one follows a known head, the rest is a
+# remark, a time or a leftover phrase ("the sharp knife pls i want", "the weedkiller along the
+# cracks"), not the head of the phrase
+_TAIL_OPENERS_WORDS = (
+    "i you u he she we they it me him them us along across around round through past "
+    "towards toward till until til by at from with without about after before during like "
+    "as than pls plz please lol haha x xx ok okay thx ta cheers mate innit yeah yes here "
+    "there now then later again too also asap quick soon already still just tonight today "
+    "tomorrow is are was were be been want wants need needs wanna gonna gotta has have had "
+    "can could will would should must do does did so because cause cos if when while which "
+    "who that"
+)
+_TAIL_OPENERS = frozenset(_TAIL_OPENERS_WORDS.split())
+# a leftover phrase opened by a preposition: a place after it belongs to that phrase
+_TAIL_PREPS_WORDS = (
+    "along across around round through past towards toward from by with without about at like"
+)
+TAIL_PREPS = frozenset(_TAIL_PREPS_WORDS.split())
+
+
+def _opens_tail(word: str, knowledge: Knowledge) -> bool:
+    if word in _TAIL_OPENERS or word.isdigit() or "'" in word:
+        return True
+    return word.endswith("ly") and len(word) > 4 and knowledge.canonical(word) is None
+
+
+def tail_cuts(words: list[str], knowledge: Knowledge) -> list[int]:
+    """Where a noun phrase's words may end before a trailing remark, latest first: each
+    position (after the first word) whose word cannot carry on a noun compound. A remark is
+    short: a run of words longer than ``_MAX_TAIL`` is no tail to cut (padding stays unread)."""
+    return [
+        k
+        for k in range(len(words) - 1, max(0, len(words) - _MAX_TAIL - 1), -1)
+        if _opens_tail(words[k], knowledge)
+    ]
+
+
+_MAX_TAIL = 10
+
+
+def _is_room(text: str, knowledge: Knowledge) -> bool:
+    """Whether a conjunct names a room ("the living room", "Sam's bedroom")."""
+    words = [w for w in text.split() if w not in _DETERMINERS]
+    found = knowledge.canonical(" ".join(words)) if words else None
+    if found is None and len(words) > 1:
+        found = knowledge.canonical(" ".join(words[1:]))  # "sam's bedroom", "the main bedroom"
+    return found is not None and knowledge.is_a(found, "room")
 
 
 def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
@@ -951,6 +1320,9 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     text = text.strip(" ,.")
     # "bring it out to the patio", "carry them back": a pronoun's particle names no thing
     text = _PRONOUN_PARTICLE.sub(r"\1", text)
+    serving = _SERVING.match(text)
+    if serving is not None and knowledge.canonical(text) is None:
+        return noun_phrase(serving.group(1), knowledge)
     quantified = _QUANTIFIED.match(text)
     if quantified is not None:
         inner = noun_phrase(quantified.group(2), knowledge)
@@ -959,6 +1331,11 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     # "Mum with everyone at the table": a group joined by "with" is a coordination
     text = _WITH_GROUP.sub(r" and \1", text)
     pieces = [p for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", text) if p]
+    placed = _SPATIAL_RE.search(pieces[0]) if len(pieces) > 1 else None
+    if placed is not None and all(_is_room(p, knowledge) for p in pieces[1:]):
+        # "the robot vacuum in the hallway and the living room": one thing, two places
+        places = noun_phrase(" and ".join([placed.group(2), *pieces[1:]]), knowledge)
+        return replace(noun_phrase(pieces[0], knowledge), near=places, text=text)
     if len(pieces) > 1 and knowledge.canonical(text) is None:
         parts = [noun_phrase(p, knowledge) for p in pieces]
         return NounPhrase(
@@ -982,21 +1359,10 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     other = "other" in words or "another" in words
     possessor = _possessor(words)
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
-    while len(words) > 1 and words[-1] in (
-        "back",
-        "away",
-        "up",
-        "down",
-        "upstairs",
-        "downstairs",
-        "through",
-        "across",
-        "along",
-        "round",
-        "in",
-        "over",
-    ):
+    while len(words) > 1 and words[-1] in _TRAILING_ADVERBS:
         words = words[:-1]  # "pop it back in the cupboard": a direction, not part of the thing
+    while len(words) > 1 and words[0] in _LEADING_PREPS:
+        words = words[1:]  # "hoover in the hallway": the hallway
     if not words:
         return NounPhrase(
             text=text, head="one", category=None, pronoun="one", other=other, near=near
@@ -1015,6 +1381,24 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         if found is not None:
             head_start, category = start, found
             break
+    if category is None and len(words) > 1:
+        # "the sharp knife pls i want", "the weedkiller along the cracks": the longest leading
+        # part that names a known kind is the thing; the rest is a remark or a leftover phrase
+        for end in tail_cuts(words, knowledge):
+            lead = next(
+                (
+                    k
+                    for k in range(max(0, end - knowledge.max_words), end)
+                    if knowledge.canonical(" ".join(words[k:end])) is not None
+                ),
+                None,
+            )
+            if lead is not None:
+                if words[end] in TAIL_PREPS:
+                    near = None  # "along the cracks in the patio": the place is the cracks'
+                words, head_start = words[:end], lead
+                category = knowledge.canonical(" ".join(words[lead:]))
+                break
     # "cup of water": the head is the container, the rest names its contents
     if " of " in f" {' '.join(words)} ":
         left = " ".join(words).split(" of ")[0].split()

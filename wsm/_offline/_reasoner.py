@@ -17,9 +17,9 @@ from typing import Any
 from pydantic import TypeAdapter
 
 from .._adjudication import adjudicate, backed_violations, precedence, score_constraints
-from .._constraints import evaluate, matching_entities
+from .._constraints import evaluate, head_word_is, matching_entities
 from .._enums import AssumptionKind, Channel, Family, Severity, TriState
-from .._knowledge import Knowledge, KnowledgeView, load_knowledge
+from .._knowledge import Knowledge, KnowledgeView, load_knowledge, record_stem
 from .._model import (
     ActionFrame,
     Assumption,
@@ -105,6 +105,7 @@ _MODE_FILLERS = frozenset(
 
 
 _WITHIN = frozenset(["located_in", "on", "in", "inside"])
+_POSSESSIVE = re.compile(r"\b([a-z]+)'s\b")
 _STANDING = re.compile(
     r"^if (?P<who>[a-z.' ]+?) (?:wants|tries|asks|needs|decides|starts|goes) to (?P<act>[a-z ]+?)"
     r"(?: in the night| at night| tonight| later| alone| on (?:his|her|their) own)?,? (?:please )?"
@@ -230,6 +231,10 @@ class OfflineReasoner(Reasoner):
                 )
                 == 1
             }
+        for person in self._owners_said_before(context, w):
+            if person not in antecedents:
+                # "this is Mia's cardigan" just before "take it up to her room": her is Mia
+                antecedents.append(person)
         frames: list[_Frame] = []
         clauses = _one_per_conjunct(self._paired(parsed.clauses), self.library)
         for index, clause in enumerate(clauses):
@@ -447,8 +452,17 @@ class OfflineReasoner(Reasoner):
                     ref = _among_attended(ref, attended, antecedents, w)
                 if ref.status == "unresolved" and singular:
                     ref = self._playing(ref, role_spec.categories, w)
-            if ref.status == "virtual" and role_spec.must_exist:
+            if ref.status == "virtual" and role_spec.must_exist and not self._in_every_room(ref):
                 ref.status = "missing"  # a kind of thing is not enough: this role needs the thing
+            elif (
+                ref.status == "missing"
+                and not role_spec.must_exist
+                and "media" in role_spec.categories
+                and np is not None
+                and np.category is None
+            ):
+                # "put paw patrol on": a title is something to play, not a thing in the room
+                ref = Referent(np.text, [], category="media", status="virtual")
             frame.refs[role] = ref
             owner = self._named_possessor(np, w)
             if owner is not None and owner not in antecedents:
@@ -460,6 +474,9 @@ class OfflineReasoner(Reasoner):
         room = self._room_of(frame.bindings.get("theme"), w)
         if room is not None:  # the room the thing is in, however deep ("on the table in …")
             frame.params["theme_room"] = room
+        theme = w.entity(frame.bindings.get("theme", ""))
+        if theme is not None:  # a care log keeps "paracetamol_last_given" on the person
+            frame.params["theme_last_given"] = f"{record_stem(theme)}_last_given"
         theme_np = clause.roles.get("theme")
         for word in (*theme_np.adjectives, *theme_np.modifiers) if theme_np is not None else ():
             frame.params.update(self._dose(word))
@@ -594,6 +611,10 @@ class OfflineReasoner(Reasoner):
             return Referent("house rules", ids, status="found", plural=True) if ids else None
         if default.startswith("$owner:"):  # "Tom's room": Tom
             return self._owner(default.removeprefix("$owner:"), frame, w)
+        if default.startswith("$room:"):  # the room the role's filler is in, however deep
+            room = self._room_of(frame.bindings.get(default.removeprefix("$room:")), w)
+            place = w.entity(room) if room is not None else None
+            return Referent(place.label, [room], status="found") if place and room else None
         if default == "$topic":
             return Referent("it", antecedents[:1], status="found") if antecedents else None
         if default == "$venue":
@@ -630,7 +651,10 @@ class OfflineReasoner(Reasoner):
         for word in np.modifiers if np is not None else ():
             name = word.removesuffix("'s")
             if name == word:
-                continue
+                # typed without the apostrophe ("grandads phone", "marcos room")
+                if not word.endswith("s"):
+                    continue
+                name = word[:-1]
             found = [e for e in people if name in (e.id.lower(), e.name.lower())]
             if len(found) == 1:
                 return Referent(found[0].label, [found[0].id], status="found")
@@ -642,9 +666,16 @@ class OfflineReasoner(Reasoner):
             for r in w.relations(subject=place)
             if r.relation in ("owned_by", "belongs_to", "occupied_by")
         }
-        recorded = w.value(place, "owner")  # an attribute naming the owner ("owner": "sam")
+        # an attribute naming the owner ("owner": "sam"), or an address or label that does
+        marked = KnowledgeView(w, self.knowledge).fact(place, "owner")
+        recorded = marked.value if marked is not None else None
         if not owners and isinstance(recorded, str) and recorded in w:
             owners = {recorded}
+        room = w.entity(place)
+        named = room.name.lower() if room is not None else ""
+        if not owners and "'s " in named:  # a room called "Marco's room"
+            whose = named.split("'s ", 1)[0]
+            owners = {e.id for e in people if whose in (e.id.lower(), e.name.lower())}
         if len(owners) == 1:
             owner = next(iter(owners))
             entity = w.entity(owner)
@@ -709,6 +740,12 @@ class OfflineReasoner(Reasoner):
         ]
         return people[0] if len(people) == 1 else None
 
+    def _in_every_room(self, ref: Referent) -> bool:
+        """Whether a kind of thing with no entity of its own is part of every room (a wall, a
+        corner: "move it over to the other wall"), so the kind stands in for the thing."""
+        found = self.knowledge.default(ref.category, "part_of_every_room") if ref.category else None
+        return found is not None and found[0] is True
+
     def _dose(self, word: str) -> dict[str, str]:
         """The params a dose word binds: "evening" the evening dose, recorded as given or not
         (``dose_given``, ``dose_compartment``); "after-tea" also the meal it follows."""
@@ -718,10 +755,28 @@ class OfflineReasoner(Reasoner):
         out = {
             "dose_given": f"{adj.value}_dose_given",
             "dose_compartment": f"{adj.value}_compartment",
+            "dose_status": f"{adj.value}_dose_status",  # a dispenser's "dispensed" / "due"
         }
         if word.startswith("after-"):  # "his after-tea tablets": once he has eaten
             out["meal_eaten"] = f"{adj.value}_meal_eaten"
             out["meal_intake"] = f"{adj.value}_meal_intake"
+        return out
+
+    def _owners_said_before(self, context: InteractionContext, w: WorldState) -> list[str]:
+        """The people the speaker's own last remark names as owners ("this is Mia's")."""
+        own = [u.text for u in context.utterances if u.speaker == context.speaker]
+        if not own:
+            return []
+        people = [e for e in w.entities() if e.kind == "person" and e.id != context.speaker]
+        out: list[str] = []
+        for word in _POSSESSIVE.findall(normalise(own[-1])):
+            found = [
+                e.id
+                for e in people
+                if word in (e.id.lower(), e.name.lower(), *e.name.lower().split()[:1])
+            ]
+            if len(found) == 1 and found[0] not in out:
+                out.append(found[0])
         return out
 
     def _room_of(self, entity_id: str | None, w: WorldState) -> str | None:
@@ -950,6 +1005,9 @@ class OfflineReasoner(Reasoner):
                     continue  # "the big water jug" is what it is called, not a size to check
                 if adj.attribute == "dose_time":
                     continue  # "the evening tablets": which dose, checked by the dose rules
+                seen = w.fact(ref.bound, adj.attribute) if adj.op == "eq" else None
+                if seen is not None and not seen.absent and head_word_is(seen.value, adj.value):
+                    continue  # "the glass jug", seen to be borosilicate glass: it is glass
                 predicate = _PREDICATE.validate_python(
                     {
                         "kind": "attr",
@@ -1000,7 +1058,10 @@ class OfflineReasoner(Reasoner):
         elif ref.category:
             categories = [ref.category]
         ok = True
-        if app.speaker is not None:
+        if app.same_as:
+            other = f.refs.get(app.same_as)
+            ok = other is not None and bool(set(ref.ids) & set(other.ids))
+        if ok and app.speaker is not None:
             ok = (ref.status == "speaker" or f.speaker in ref.ids) == app.speaker
         if ok and app.categories:
             ok = any(self.knowledge.is_a(c, want) for c in categories for want in app.categories)
@@ -1112,6 +1173,9 @@ class OfflineReasoner(Reasoner):
             rooms = {
                 r.object for a in anchors for r in w.relations(subject=a, relation="located_in")
             } - {r.object for r in w.relations(subject=f.speaker, relation="located_in")}
+            related |= {r.subject for r in w.relations(relation="located_in") if r.object in rooms}
+        if spec.in_room and bound:
+            rooms = {r.object for r in w.relations(subject=bound, relation="located_in")}
             related |= {r.subject for r in w.relations(relation="located_in") if r.object in rooms}
         flt = EntityFilter.model_validate(spec.filter)
         view = KnowledgeView(w, self.knowledge)
@@ -1454,6 +1518,9 @@ class OfflineReasoner(Reasoner):
             entity = bindings.get(role.lstrip("$")) if role.startswith("$") else role
             if entity is not None:
                 reads.append((entity, attribute))
+                # a hub that reports "status: idle" says whether it is running: read the
+                # states that imply the attribute too (the `states` table of knowledge.json)
+                reads.extend((entity, s) for s in self.knowledge.state_implies(attribute))
         if spec.check == "ObserveAttributes":
             pred = c.predicate.model_dump()
             reads.append((pred.get("entity", ""), pred.get("attribute", "")))
@@ -1464,8 +1531,9 @@ class OfflineReasoner(Reasoner):
             if isinstance(near, str) and near.startswith("$"):
                 flt = flt.model_copy(update={"near": bindings.get(near[1:])})
             attributes = spec.scope.get("attributes") or [spec.scope["attribute"]]
+            implied = [s for a in attributes for s in self.knowledge.state_implies(str(a))]
             for match in matching_entities(flt, w, self.knowledge):
-                reads.extend((match.id, str(attribute)) for attribute in attributes)
+                reads.extend((match.id, str(attribute)) for attribute in (*attributes, *implied))
         if spec.args and not args:
             return None
         if spec.channel in (Channel.STAKEHOLDER, Channel.POLICY) and not spec.reads:

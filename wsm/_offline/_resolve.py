@@ -10,7 +10,7 @@ from .._knowledge import Knowledge, KnowledgeView, singulars
 from .._model import Entity
 from .._predicates import EntityFilter
 from .._world import WorldState
-from ._parse import NounPhrase
+from ._parse import TAIL_PREPS, NounPhrase, noun_phrase, tail_cuts
 
 __all__ = ["Referent", "resolve"]
 
@@ -86,11 +86,13 @@ def resolve(
     excluded: tuple[str, ...] = (),
     plural_ok: bool = False,
     prefer: tuple[str, ...] = (),
+    recover: bool = True,
 ) -> Referent:
     """Resolve a noun phrase against the scene; see :class:`Referent` for the outcomes.
 
     ``prefer``: the role's categories; a pronoun means the latest antecedent of one of them
-    ("put the bread in the microwave and heat it": the bread)."""
+    ("put the bread in the microwave and heat it": the bread). ``recover``: where nothing
+    matches, try the longest leading part of the words ("big ted lol"), once."""
     if np.pronoun in ("me", "i", "us", "myself", "ourselves"):
         return Referent(np.text, [speaker], status="speaker")
     if np.pronoun in ("you", "yourself"):
@@ -157,6 +159,10 @@ def resolve(
             return replace(
                 anchor, noun=np.head, category=np.category, contents=True, assumed_contents=True
             )
+        region = np.category and knowledge.default(np.category, "region_of_anchor")
+        if region and region[0] is True and anchor.bound is not None:
+            # "the cracks in the patio", "the edges of the lawn": a region of the thing itself
+            return replace(anchor, noun=np.head)
         near = anchor.bound
         a_place = np.near.category is not None and knowledge.is_a(np.near.category, "place")
         if a_place and anchor.ids and np.near.head != np.near.category:
@@ -198,8 +204,14 @@ def resolve(
         if np.category is None or n != np.category
     )
     # "the container" is the one called so, not the cup; "the plants" are all of them
+    # "my room", "her room": whose it is picks among rooms of every kind (a bedroom is a room)
+    whose_place = bool(np.possessor) and np.category in _GENERIC_PLACES
     flt = EntityFilter(
-        categories=categories, names=names, exclude=exclude, near=near, most_specific=not np.plural
+        categories=categories,
+        names=names,
+        exclude=exclude,
+        near=near,
+        most_specific=not np.plural and not whose_place,
     )
     candidates = [
         e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
@@ -313,6 +325,8 @@ def resolve(
             candidates = touching
     if room is not None:
         inside = [e for e in candidates if e.id != room and _within(e.id, room, world)]
+        if not inside and len(candidates) == 1 and _roams(candidates[0], knowledge):
+            inside = candidates  # "start the robot vacuum in the lounge": where it is to work
         flt = flt.model_copy(
             update={"exclude": (*flt.exclude, *(e.id for e in candidates if e not in inside))}
         )
@@ -362,6 +376,29 @@ def resolve(
             update={"attributes": {**full.attributes, "owner": owner}, "prefer": {"owner": owner}}
         )
     plural = np.plural or (plural_ok and np.plural)
+    if recover and not narrowed and np.category is None and np.pronoun is None and not np.conjuncts:
+        # "big ted lol", "the weedkiller along the cracks": the longest leading part that names
+        # something here is the thing, the rest a remark; its own head must still match
+        words = np.text.split()
+        for end in tail_cuts(words, knowledge):
+            leading = replace(
+                noun_phrase(" ".join(words[:end]), knowledge),
+                near=None if words[end] in TAIL_PREPS else np.near,  # "along the cracks in …"
+                possessor=np.possessor,
+            )
+            recovered = resolve(
+                leading,
+                world,
+                knowledge,
+                speaker=speaker,
+                antecedents=antecedents,
+                excluded=excluded,
+                plural_ok=plural_ok,
+                prefer=prefer,
+                recover=False,  # one cut: the part's own words are not cut again
+            )
+            if recovered.status in ("found", "ambiguous"):
+                return recovered
     if not narrowed:
         status = "virtual" if np.category else "missing"
         return Referent(np.text, [], np.category, status, full, plural, np.adjectives)
@@ -456,6 +493,12 @@ def _preferred(
     return [a for a in antecedents if fits(a)] + [a for a in antecedents if not fits(a)]
 
 
+def _names_a_person(word: str, world: WorldState) -> bool:
+    return any(
+        word in (e.id.lower(), e.name.lower()) for e in world.entities() if e.kind in _ANIMATE
+    )
+
+
 def _modified(
     candidates: list[Entity], modifiers: list[str], world: WorldState, knowledge: Knowledge
 ) -> tuple[list[Entity], bool]:
@@ -466,6 +509,8 @@ def _modified(
     for word in modifiers:
         if word.endswith("'s") or word in _TITLE_WORDS:
             continue  # "Mrs Okoro's dinner tray": whose it is (the possessor decides), no name
+        if word.endswith("s") and _names_a_person(word[:-1], world):
+            continue  # "ravis bedroom": the possessive typed without its apostrophe
         level = _LEVELS.get(word)
         if level is not None:
             # "the upstairs bathroom": what is on that floor (its own floor, else its room's)
@@ -572,6 +617,12 @@ def _qualified(entity: Entity, knowledge: Knowledge) -> bool:
     return plain != "" and knowledge.canonical(plain) is None
 
 
+def _roams(entity: Entity, knowledge: Knowledge) -> bool:
+    """Whether a device goes to the room it works in (a robot vacuum, a robot mower)."""
+    found = knowledge.default(entity.category or entity.id, "roams")
+    return found is not None and found[0] is True
+
+
 def _one_near(
     np: NounPhrase,
     world: WorldState,
@@ -617,6 +668,8 @@ def _narrow(
                 fact is not None
                 and not fact.absent
                 and str(fact.value).lower() != str(value).lower()
+                # a compound value is its head word: "borosilicate glass" is glass
+                and str(fact.value).lower().rsplit(None, 1)[-1] != str(value).lower()
             ):
                 ok = False
         if ok:
