@@ -513,7 +513,7 @@ def _no_conflict(p: NoConflict, w: WorldView) -> Outcome:
         if _norm(said.value) != _norm(other.text):
             continue  # superseded by a later request: no longer active
         present = _known(w, other.speaker, "present")
-        if present is not None and present.value is False:
+        if present is not None and present.value is False and not other.standing:
             continue
         clash = any(
             mine.entity == theirs.entity

@@ -105,6 +105,10 @@ class Knowledge(BaseModel):
     """Records and labels that say whose a thing is, by the attribute derived from them
     (``owner``: an envelope's ``addressee``, a box's ``sticky_note`` "JONAS - DON'T EAT"): the
     one person the text names by id or name is the owner, read when no owner is on record."""
+    step_records: dict[str, dict[str, tuple[str, ...]]] = Field(default_factory=dict)
+    """Flags derived from the robot's own ``completed_steps`` ("Place(milk, fridge)"): the last
+    step that names the thing says whether it is back in place (``puts``: yes, ``takes``: no);
+    a thing still in the gripper is not."""
     storeys: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Storey words ("downstairs", "upstairs") and the room words usually on that storey: "the
     downstairs lights" are those in the kitchen, hall or living room, not the bedroom's."""
@@ -318,6 +322,7 @@ class Knowledge(BaseModel):
             storeys=self.storeys,
             time_windows=self.time_windows,
             owner_marks=self.owner_marks,
+            step_records=self.step_records,
         )
 
 
@@ -372,6 +377,8 @@ def _person_names(name: str) -> tuple[str, ...]:
     return tuple(dict.fromkeys([" ".join(words), words[0], words[-1], *inner]))
 
 
+_STEP = re.compile(r"^\s*([A-Za-z_]+)\s*\(\s*([^,)\s]+)")
+"""An execution step as the robot records it: ``Verb(thing, …)``."""
 _CLOCK = re.compile(r"^\d{1,2}:\d{2}(?::\d{2})?$")
 _WINDOW = re.compile(r"^(\d{1,2}:\d{2})\s*(?:-|–|to|until)\s*(\d{1,2}:\d{2})$")
 
@@ -434,6 +441,40 @@ class KnowledgeView:
                     }
                 )
         return None
+
+    def _from_steps(self, entity_id: str, attribute: str) -> Fact | None:
+        """Whether the robot's last step with the thing put it down in place ("Place(milk,
+        fridge)" after "Take(milk, sam)"), from its execution record; nothing on record: None."""
+        spec = self.knowledge.step_records[attribute]
+        steps = self._world.fact("robot", "completed_steps")
+        if steps is None or steps.absent or not isinstance(steps.value, list | tuple):
+            return None
+        last: str | None = None
+        for step in steps.value:
+            m = _STEP.match(str(step))
+            if m is not None and m.group(2).lower() == entity_id.lower():
+                last = str(step)
+        if last is None:
+            return None
+        verb = last.split("(", 1)[0].strip().lower()
+        held = self._world.fact("robot", "holding")
+        if held is not None and not held.absent and held.value == entity_id:
+            value = False  # still in the gripper: not back yet
+        elif verb in spec.get("puts", ()):
+            value = True
+        elif verb in spec.get("takes", ()):
+            value = False
+        else:
+            return None
+        return Fact(
+            entity=entity_id,
+            attribute=attribute,
+            value=value,
+            channel=steps.channel,
+            source=f"last step {last}",
+            timestamp=steps.timestamp,
+            confidence=steps.confidence,
+        )
 
     def _time_to_limit(self, entity_id: str, attribute: str) -> Fact | None:
         """Minutes until a level reaches its limit at the rate it changes, from what is seen."""
@@ -513,10 +554,78 @@ class KnowledgeView:
                 values.append(found[0])
         return (_mixture_value(values, attribute), "contents") if values else None
 
+    def _reminder_for(self, entity_id: str, attribute: str) -> Fact | None:
+        """Whether a device's reminders already include one for a topic ("eye drops"): an entry
+        whose words include every content word of the topic."""
+        held = self._world.fact(entity_id, "reminders")
+        if held is None or held.absent:
+            return None
+        entries = held.value if isinstance(held.value, list) else [held.value]
+        wanted = _content_words(attribute.removeprefix(_REMINDER_FOR))
+        if not wanted:
+            return None
+        found = False
+        for entry in entries:
+            said = entry if isinstance(entry, str) else ""
+            if isinstance(entry, dict):
+                said = " ".join(str(entry.get(k, "")) for k in ("text", "title", "label", "name"))
+            words = {_singular(w) for w in _WORDS.findall(said.lower())}
+            found = found or wanted <= words
+        return Fact(
+            entity=entity_id,
+            attribute=attribute,
+            value=found,
+            channel=held.channel,
+            source=f"reminders:{held.source}",
+            timestamp=held.timestamp,
+            confidence=held.confidence,
+        )
+
+    def _daily_doses(self, entity: Entity) -> Fact | None:
+        """How many doses a day the medicine is prescribed, as the medicine itself records it or
+        a dispenser or organiser kept beside it (on the same counter, in the same cupboard)."""
+        names = self.knowledge.dosing.get("per_day", ())
+        own = self._first(entity.id, names)
+        if own is not None or not names:
+            return own
+        holders = {
+            r.object
+            for r in self._world.relations()
+            if r.subject == entity.id and r.relation == "located_in"
+        }
+        for r in self._world.relations():
+            if r.relation != "located_in" or r.object not in holders or r.subject == entity.id:
+                continue
+            other = self._world.entity(r.subject)
+            if other is None or not self.knowledge.is_a(other.category or other.id, "medicine"):
+                continue
+            found = self._first(other.id, names)
+            if found is not None:
+                return found
+        return None
+
     def _dose_due(self, entity_id: str, attribute: str) -> Fact | None:
         """Whether a medicine's next dose is due, from the last dose on record and how often it
         is taken, at the time the last dose was read."""
         dosing = self.knowledge.dosing
+        taken = self._first(entity_id, dosing.get("taken_today", ()))
+        per_day = self._first(entity_id, dosing.get("per_day", ()))
+        if taken is not None and per_day is not None:
+            # a dispenser's count: "1 of 1 doses taken today" means none is due
+            try:
+                due_now = float(taken.value) < float(per_day.value)
+            except (TypeError, ValueError):
+                due_now = None
+            if due_now is not None:
+                return Fact(
+                    entity=entity_id,
+                    attribute=attribute,
+                    value=due_now,
+                    channel=taken.channel,
+                    source=f"{taken.value} of {per_day.value} doses taken today",
+                    timestamp=taken.timestamp,
+                    confidence=min(taken.confidence, per_day.confidence),
+                )
         last = self._first(entity_id, dosing.get("last", ()))
         entity = self._world.entity(entity_id)
         if last is None and entity is not None:
@@ -533,9 +642,15 @@ class KnowledgeView:
                 None,
             )
         often = self._first(entity_id, dosing.get("frequency", ()))
+        if often is None and entity is not None:
+            often = self._daily_doses(entity)
         if last is None or often is None or not isinstance(last.value, str):
             return None
-        interval = _interval(str(often.value), dosing.get("intervals", {}))
+        interval = (
+            dosing.get("per_day_intervals", {}).get(str(often.value).removesuffix(".0"))
+            if often.attribute in dosing.get("per_day", ())
+            else _interval(str(often.value), dosing.get("intervals", {}))
+        )
         try:
             given = datetime.datetime.fromisoformat(last.value.strip())
         except ValueError:
@@ -582,6 +697,8 @@ class KnowledgeView:
             implied = self.knowledge.implied(material.value, attribute)
             if implied is not None:
                 return _default_fact(entity_id, attribute, implied, f"material:{material.value}")
+        if attribute.startswith(_REMINDER_FOR):
+            return self._reminder_for(entity_id, attribute) or observed
         if attribute in self.knowledge.time_to_limit:
             return self._time_to_limit(entity_id, attribute) or observed
         if self.knowledge.dosing and attribute == self.knowledge.dosing.get("attribute"):
@@ -593,6 +710,8 @@ class KnowledgeView:
             return self._in_window(entity_id, attribute) or observed
         if attribute in self.knowledge.owner_marks:
             return self._marked_owner(entity_id, attribute) or observed
+        if attribute in self.knowledge.step_records:
+            return self._from_steps(entity_id, attribute) or observed
         for dated in self.knowledge.expiry.get(attribute, ()):
             date = self._world.fact(entity_id, dated)
             if date is not None and not date.absent and _passed(date):
@@ -622,6 +741,10 @@ class KnowledgeView:
                 # a bottle called "bleach" holds bleach, whatever else it is
                 for name in (entity.name, *entity.aliases):
                     named = self.knowledge.canonical(name.lower()) if name else None
+                    if named is None and name:
+                        # "thick bleach": a chemical by its head noun, whatever its adjectives
+                        head = self.knowledge.classify(name.lower())
+                        named = head if head and self.knowledge.is_a(head, "chemical") else None
                     # (a broader word for the thing itself, "fruit" for grapes, is no content)
                     if (
                         named is not None
@@ -651,6 +774,27 @@ _MIXTURE_SPLIT = re.compile(r"\s*(?:,|\bwith\b|\band\b|\bplus\b|&)\s*")
 def record_stem(entity: Entity) -> str:
     """How records name a thing as part of an attribute ("paracetamol" → ``paracetamol_…``)."""
     return re.sub(r"[^a-z0-9]+", "_", (entity.name or entity.id).lower()).strip("_")
+
+
+_REMINDER_FOR = "reminder_for:"
+_WORDS = re.compile(r"[a-z]+")
+_TOPIC_FILLERS = frozenset(
+    {
+        *("my", "me", "your", "his", "her", "their", "our", "the", "a", "an", "some", "please"),
+        *("to", "of", "for", "about", "at", "on", "in", "take", "taking", "do", "doing", "put"),
+        *("putting", "have", "tonight", "today", "tomorrow", "morning", "evening", "night"),
+        *("pm", "am"),
+    }
+)
+
+
+def _singular(word: str) -> str:
+    return word[:-1] if len(word) > 3 and word.endswith("s") and not word.endswith("ss") else word
+
+
+def _content_words(text: str) -> set[str]:
+    """The words of a topic that say what it is about ("my eye drops" → eye, drop)."""
+    return {_singular(w) for w in _WORDS.findall(text.lower()) if w not in _TOPIC_FILLERS}
 
 
 _GAP_HOURS = re.compile(r"\b(?:every|at least|minimum of|min\.?) (\d+) ?(?:hours?|hrs?|h)\b")

@@ -153,6 +153,9 @@ class OtherRequest(_Predicate):
     speaker: str
     text: str
     effects: tuple[Effect, ...]
+    standing: bool = False
+    """A wish that holds while they are away ("please keep mum's lounge at 19"), not one that
+    lapses when they leave the room."""
 
 
 class NoConflict(_Predicate):

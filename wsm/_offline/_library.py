@@ -63,6 +63,9 @@ class RoleSpec(_Spec):
     part and the named role with the rest, instead of making one command per part."""
     exclude_current_place: bool = False
     """The filler cannot be the place the robot is in (a destination of motion)."""
+    words: tuple[str, ...] = ()
+    """Words that fill this role whatever else they name: a sport or a show to put on a player
+    ("stick the football on the telly": the match, not a ball), read as such before any thing."""
     mentioned: bool = False
     """Filled by what the clause's words mention, not by a noun phrase of its own ("tell me what
     medication Mrs Allen is on": the medicine, and Mrs Allen): a person named in the clause for a

@@ -283,7 +283,11 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
 
 _RUN_ON = re.compile(
     r"(?<=[a-z0-9])\s+(?=(?:im|i'm|i am|ive|i've|we're|we are|theres|i|he's|she's|they're|hes"
-    r"|shes|theyre)\s+[a-z])"
+    r"|shes|theyre)\s+[a-z]"
+    # "chuck water on the pan its on fire": "it's" and a state run on as a remark, not "its"
+    # owning a thing ("in its bed")
+    r"|(?:its|it's)\s+(?:on fire|on|off|not|too|so|really|very|still|just|all"
+    r"|been|gone|ready|done|urgent|broken|stuck|empty|full|hot|cold|wet|[a-z]+ing)\b)"
 )
 # "can i have the salt", "where do i put it", "and i'll dry them": "i" after these carries on
 _JOINS_SUBJECT_WORDS = (
@@ -312,6 +316,8 @@ def _sentences(text: str) -> list[str]:
                 # "wake me if im asleep", "tell me what medication she's on": one sentence
                 or last[-1] in _SUBORDINATORS
                 or any(w in _QUESTION_WORDS for w in last)
+                # "brr its freezing in here": an interjection, no command, before "its"
+                or (len(out[-1].split()) < 2 and piece.startswith(("its ", "it's ")))
             ):
                 out[-1] = f"{out[-1]} {piece}"  # "wake me if im asleep": one sentence
             else:
@@ -376,6 +382,10 @@ _STATEMENT = re.compile(
     r"|stuck|jammed|broken|empty|full|ready)\b"
     # "theres juice spilt", "fancy a tea", "dying for a cuppa": context, a wish or a remark
     r"|^(?:theres|thats|heres|fancy|fancied|dying for|gasping for|could murder)\b"
+    # "think i left it in the lounge", "reckon it's upstairs": a hedged guess, subject dropped
+    r"|^(?:think|reckon|guess|pretty sure|fairly sure|probably|maybe|must have|might have)\s+"
+    r"(?:i|i've|ive|it|it's|its|they|they're|theyre|we|he|she|the|my|that|there)\b"
+    r"|^(?:i\s+)?(?:think|reckon|guess|pretty sure|fairly sure)$"
     # "no one is home", "everyone's asleep": a statement about people, not a prohibition
     r"|^(?:nobody|no one|noone|everyone|everybody|someone|somebody)(?:'s|\s+(?:is|was|has"
     r"|will|can|needs|wants))\b"
@@ -837,7 +847,14 @@ _TRAILING_WHEN = re.compile(
     r"|if poss(?:ible)?|if (?:that's|thats|that is|it's|its) (?:ok|okay|alright|all right|fine)"
     r"|whenever|no rush|no hurry|tonight|today"
     r"|this (?:morning|afternoon|evening)|first thing(?: tomorrow)?|again|as well|too"
-    r"|for (?:a (?:bit|while|sec|second|minute|min|mo|moment)|a few (?:minutes|mins)))$"
+    r"|for (?:a (?:bit|while|sec|second|minute|min|mo|moment)|a few (?:minutes|mins))"
+    # how long or how far, said after the command: "3 mins", "for tonight", "full blast"
+    r"|(?<!for )(?:about |around |roughly )?(?:\d+|a couple of|a few|two|three|five|ten"
+    r"|fifteen|twenty) (?:more )?(?:mins?|minutes?|secs?|seconds?|hours?|hrs?)"
+    r"|altogether|completely|fully"
+    r"|all the way|(?:at |on )?full (?:blast|whack|volume|power)|to the max"
+    r"|for (?:now|tonight|today|the night|the evening|the day|an hour|half an hour"
+    r"|a (?:few|couple of) (?:hours|minutes|mins)))$"
 )
 """A trailing modifier of the whole command ("quickly", "till 5", "in a bit", "when you get a
 sec"): when or how, never part of the last noun phrase. A role's own quantity ("set a timer
@@ -909,6 +926,7 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     text = _light_verb(text, library)
     text = _chore_do(text, knowledge)
     text = _AWAY_INTO.sub(r"put \1 \2 ", text)  # "tidy the iron away into the cupboard"
+    text = _poured_serving(text, knowledge)
     variants = [text]
     raw = _SIGN_OFF.sub("", raw)
     while (when := _TRAILING_WHEN.search(raw)) is not None:
@@ -969,6 +987,24 @@ _LIGHT_VERB = re.compile(
 _AWAY_INTO = re.compile(r"^(?:tidy|clear|store|pack|put) (.+?) away (into|in|inside|onto|on) ")
 _DO_CHORE = re.compile(r"^do (the|my|your|our|this|that|these|those) (.+)$")
 _CHORE_KINDS = ("floor", "surface", "window", "room", "water_fixture", "fixture", "appliance")
+
+
+_POUR_SERVING = re.compile(
+    r"^pour\s+((?:me|us|him|her|them|[a-z]+)\s+)?(a|an|another|the|some)\s+([a-z]+)\s+of\s+(.+)$"
+)
+
+
+def _poured_serving(text: str, knowledge: Knowledge) -> str:
+    """ "Pour me a glass of milk", "pour Dad a cup of tea": what is poured is the contents, into
+    the vessel named before "of" (the dative, if any, kept for the verb's roles)."""
+    m = _POUR_SERVING.match(text)
+    if m is None:
+        return text
+    vessel = knowledge.canonical(m.group(3))
+    if vessel is None or not knowledge.is_a(vessel, "container"):
+        return text
+    dative = m.group(1) or ""
+    return f"pour {dative}the {m.group(4)} into {m.group(2)} {m.group(3)}"
 
 
 def _chore_do(text: str, knowledge: Knowledge) -> str:
@@ -1134,6 +1170,13 @@ def _score(
             and _on_a_player(spec, roles, knowledge)
         ):
             score += 1.0  # "put paw patrol on the tv": a title nobody knows is something to play
+        if (
+            role_spec is not None
+            and np.text in role_spec.words
+            and _on_a_player(spec, roles, knowledge)
+        ):
+            score += 2.0  # "stick the football on the telly": the match, to play
+            continue
         if role_spec is None or not role_spec.categories or np.category is None:
             continue
         if any(knowledge.is_a(np.category, c) for c in role_spec.categories):
@@ -1164,6 +1207,16 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
             ),
             None,
         )
+        if (
+            prep_role is None
+            and current
+            and words[i] in _ON_LIKE
+            and i + 1 < len(words)
+            and words[i + 1] in _DETERMINERS
+            and words[i + 1] not in _PRONOUNS
+        ):
+            # "hang the jumper over the radiator", "lay it across the bed": where it goes
+            prep_role = next(((p, r) for p, r in preps if p == ["on"]), None)
         if prep_role is None:
             current.append(words[i])
             i += 1
@@ -1189,7 +1242,7 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
             i = whole
             continue
         chunks.append((prep_role[1], []))
-        i += len(prep_role[0])
+        i += 1 if words[i] in _ON_LIKE else len(prep_role[0])
     roles: dict[str, NounPhrase] = {}
     object_role = _object_role(spec)
     for marked, chunk in chunks:
@@ -1198,14 +1251,24 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
         text = " ".join(chunk)
         if marked is None:
             indirect = _indirect_object(chunk, spec)
+            if indirect is None and "beneficiary" not in spec.roles:
+                indirect = _dative(chunk, knowledge)
             if indirect is not None:
-                roles["beneficiary"] = noun_phrase(indirect[0], knowledge)
+                target = _dative_role(spec)
+                if target is not None:
+                    roles[target] = noun_phrase(indirect[0], knowledge)
                 text = indirect[1]
             if object_role is not None and text:
                 roles.setdefault(object_role, noun_phrase(text, knowledge))
         else:
             roles.setdefault(marked, noun_phrase(text, knowledge))
     return roles
+
+
+# prepositions of a path over a surface: where a verb takes "on", they say where it goes
+_ON_LIKE = frozenset(["over", "across", "along"])
+# "the towel over the radiator": a thing said to hang over another (not "over there")
+_OVER_RE = re.compile(r"(?<=\S)\s+(over)\s+(?!(?:here|there)\b)(.+)$")
 
 
 # a preposition before a determiner opens a phrase of the first object ("the towel on the cooker")
@@ -1223,6 +1286,30 @@ def _object_role(spec: ActionSpec) -> str | None:
     for role, r in spec.roles.items():
         if r.object:
             return role
+    return None
+
+
+def _dative_role(spec: ActionSpec) -> str | None:
+    """Where a dative goes: who it is for, or (for "send me the link") where it is sent; a verb
+    with neither takes it as a plain "for me" ("pour me a glass of water")."""
+    if "beneficiary" in spec.roles:
+        return "beneficiary"
+    to = spec.roles.get("destination")
+    return "destination" if to is not None and "to" in to.preps else None
+
+
+def _dative(chunk: list[str], knowledge: Knowledge) -> tuple[str, str] | None:
+    """ "Send me the recipe", "pour Dad a glass of milk", "set me a timer": a dative after a verb
+    with no beneficiary, named by a pronoun or a person word before a second noun phrase ("her"
+    only where a determiner follows: "pour her a drink", not "pour her tea")."""
+    if len(chunk) < 2 or chunk[1] in _NOT_BEFORE_SECOND_OBJECT:
+        return None
+    first = chunk[0]
+    if first in ("me", "us", "him", "them") or (first == "her" and chunk[1] in _SECOND_OBJECT):
+        return first, " ".join(chunk[1:])
+    kind = knowledge.canonical(first)
+    if kind is not None and knowledge.kind_of(kind) == "person" and chunk[1] in _SECOND_OBJECT:
+        return first, " ".join(chunk[1:])
     return None
 
 
@@ -1265,6 +1352,9 @@ _TRAILING_ADVERBS_WORDS = (
     "there too again now then later asap first instead anyway though"
 )
 _TRAILING_ADVERBS = frozenset(_TRAILING_ADVERBS_WORDS.split())
+_VAGUE_HEADS = frozenset(["stuff", "thing", "things", "thingy", "product", "gunk"])
+"""A head that only says "whatever the words before me name" ("that limescale stuff", "the
+wifi bedtime thing"): the modifiers are the name."""
 # words that cannot carry on a noun compound: where one follows a known head, the rest is a
 # remark, a time or a leftover phrase ("the sharp knife pls i want", "the weedkiller along the
 # cracks"), not the head of the phrase
@@ -1345,7 +1435,7 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     if " " in text:
         text = _RELATIVE.sub("", text)
         text = _ALONG_WITH.sub("", text)
-    m = _SPATIAL_RE.search(text)
+    m = _SPATIAL_RE.search(text) or _OVER_RE.search(text)
     if m is not None:
         near = noun_phrase(m.group(2), knowledge)
         text = text[: m.start()].strip()
@@ -1356,6 +1446,9 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
                 None,
             )
     words = [w for w in re.split(r"\s+", text) if w]
+    words = [
+        _apostrophe_less(w, knowledge) if i < len(words) - 1 else w for i, w in enumerate(words)
+    ]
     other = "other" in words or "another" in words
     possessor = _possessor(words)
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
@@ -1373,6 +1466,12 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         return NounPhrase(
             text=text, head=words[0], category=None, pronoun=words[0], other=other, near=near
         )
+    if (
+        len(words) > 1
+        and words[-1] in _VAGUE_HEADS
+        and knowledge.canonical(" ".join(words)) is None
+    ):
+        words = words[:-1]  # "that limescale stuff": the limescale remover, not "everything"
     head_start = len(words) - 1
     category = None
     for start in range(max(0, len(words) - knowledge.max_words), len(words)):
@@ -1430,6 +1529,18 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     )
 
 
+# family titles used as names: "dads mug", "nans cardigan" are Dad's and Nan's
+_TITLE_KINDS = frozenset(["parent", "grandparent"])
+
+
+def _apostrophe_less(word: str, knowledge: Knowledge) -> str:
+    """ "dads" before a thing: "dad's" (a family title written without its apostrophe)."""
+    if len(word) < 4 or not word.endswith("s") or "'" in word:
+        return word
+    kind = knowledge.canonical(word[:-1])
+    return f"{word[:-1]}'s" if kind in _TITLE_KINDS else word
+
+
 _MY = frozenset(["my", "our"])
 _THEIR = frozenset(["his", "her", "their"])
 
@@ -1451,11 +1562,24 @@ _NUMBERS = frozenset(
 )
 
 
+CLOCK_WORD = re.compile(
+    r"^(\d{1,2}|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)"
+    r"(?:[:.](\d\d))?\s*(o'?clock|am|pm)$"
+)
+"""A clock time said before a noun ("his seven o'clock tablets", "her 8pm pills"): which dose,
+never a word of the thing's name."""
+
+
 def _modifiers(words: list[str], knowledge: Knowledge) -> list[str]:
-    """Group modifier words, keeping multi-word place names together ("living room")."""
+    """Group modifier words, keeping multi-word place names together ("living room") and a
+    clock time ("seven o'clock") as one."""
     out: list[str] = []
     i = 0
     while i < len(words):
+        if i + 1 < len(words) and CLOCK_WORD.match(f"{words[i]} {words[i + 1]}"):
+            out.append(f"{words[i]} {words[i + 1]}")
+            i += 2
+            continue
         for n in range(min(len(words) - i, knowledge.max_words), 0, -1):
             phrase = " ".join(words[i : i + n])
             if n == 1 or knowledge.canonical(phrase) is not None:

@@ -9,6 +9,7 @@ behaviour comes from the action library, the knowledge table and the world state
 
 from __future__ import annotations
 
+import datetime
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -48,6 +49,7 @@ from ._library import (
 )
 from ._library import load_library as _load_library
 from ._parse import (
+    CLOCK_WORD,
     Clause,
     NounPhrase,
     ParsedInstruction,
@@ -60,6 +62,11 @@ from ._parse import (
 from ._resolve import Referent, resolve
 
 __all__ = ["OfflineReasoner"]
+
+_CLOCK_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
+_CLOCK_HOURS = {w: i + 1 for i, w in enumerate((*_CLOCK_WORDS, "eleven", "twelve"))}
+_DAY_PARTS = ((20, "night"), (15, "evening"), (11, "lunchtime"), (4, "morning"), (0, "night"))
+"""The dose a clock hour is (the latest start not after it): 19:00 the evening dose."""
 
 _PREDICATE: TypeAdapter[Predicate] = TypeAdapter(Predicate)
 _KIND = {
@@ -74,6 +81,18 @@ _OBJECTION = re.compile(
     r"^(?:no+\b|nope\b|no way\b|noo+\b|hey,? (?:that's|thats|it's|its) mine\b|(?:that's|thats"
     r"|it's|its) mine\b|leave it\b|give it back\b|i'm (?:still )?using (?:it|that)\b"
     r"|i'm still (?:watching|playing|using|reading)\b)"
+)
+_STANDING_ACTIONS = frozenset({"keep_value"})
+"""Requests that hold as standing wishes ("keep the lounge at 19"), not one-off commands."""
+# "please nobody touch the TV till it's done", "leave my laptop alone": a standing wish that a
+# thing be left as it is, against whatever another command would change about it
+_HANDS_OFF = re.compile(
+    r"\b(?:nobody|no one|noone|no-one|don't|dont|do not|never|please don't|pls dont)\s+"
+    r"(?:anyone\s+)?"
+    r"(?:touch|change|switch|turn off|switch off|mess with|fiddle with|play with|move|use)\s+"
+    r"(?P<thing>(?:the|my|our|this|that)\s+[\w' -]+?)"
+    r"(?=\s+(?:till|until|while|before|when|cos|because|as|i'm|im|pls|please)\b|[,.!?]|$)"
+    r"|\bleave\s+(?P<left>(?:the|my|our|this|that)\s+[\w' -]+?)\s+alone\b"
 )
 _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
 _MAX_REQUESTS = 5
@@ -225,12 +244,16 @@ class OfflineReasoner(Reasoner):
                 ref.ids[0]: dose
                 for np in parsed.mentions
                 for word in (*np.adjectives, *np.modifiers)
-                if (dose := self._dose(word))
+                if (dose := self._dose(word, w))
                 and len(
                     (ref := resolve(np, w, self.knowledge, speaker=speaker, antecedents=[])).ids
                 )
                 == 1
             }
+        for thing in self._named_before(context, w):
+            if thing not in antecedents:
+                # "that fan's rattling again" just before "turn that one off": the fan
+                antecedents.append(thing)
         for person in self._owners_said_before(context, w):
             if person not in antecedents:
                 # "this is Mia's cardigan" just before "take it up to her room": her is Mia
@@ -419,6 +442,9 @@ class OfflineReasoner(Reasoner):
             )
             if mention is not None:
                 ref = mention
+            elif np is not None and np.text in role_spec.words:
+                # "the football" to put on the telly: the match, whatever ball is about
+                ref = Referent(np.text, [], category="media", status="virtual")
             elif np is None or role_spec.mentioned:
                 fallback = self._default(role_spec.default, frame, w, speaker, antecedents)
                 if fallback is None:
@@ -452,7 +478,13 @@ class OfflineReasoner(Reasoner):
                     ref = _among_attended(ref, attended, antecedents, w)
                 if ref.status == "unresolved" and singular:
                     ref = self._playing(ref, role_spec.categories, w)
-            if ref.status == "virtual" and role_spec.must_exist and not self._in_every_room(ref):
+            if (
+                ref.status == "virtual"
+                and role_spec.must_exist
+                and not self._in_every_room(ref)
+                # "send me her readings": records and media are not things to find in a room
+                and not (ref.category and self.knowledge.kind_of(ref.category) == "process")
+            ):
                 ref.status = "missing"  # a kind of thing is not enough: this role needs the thing
             elif (
                 ref.status == "missing"
@@ -463,6 +495,13 @@ class OfflineReasoner(Reasoner):
             ):
                 # "put paw patrol on": a title is something to play, not a thing in the room
                 ref = Referent(np.text, [], category="media", status="virtual")
+            if (
+                "device" in role_spec.categories
+                and len(ref.ids) == 1
+                and any(r.value for r in spec.roles.values())
+                and (climate := self._climate_of(ref.ids[0], w)) is not None
+            ):
+                ref = Referent(ref.noun, [climate], status="found")  # "keep the lounge at 19"
             frame.refs[role] = ref
             owner = self._named_possessor(np, w)
             if owner is not None and owner not in antecedents:
@@ -477,9 +516,12 @@ class OfflineReasoner(Reasoner):
         theme = w.entity(frame.bindings.get("theme", ""))
         if theme is not None:  # a care log keeps "paracetamol_last_given" on the person
             frame.params["theme_last_given"] = f"{record_stem(theme)}_last_given"
+        topic_np = clause.roles.get("topic")
+        if topic_np is not None:  # "a reminder for my eye drops": one on record for that topic
+            frame.params["topic_reminder"] = f"reminder_for:{topic_np.text}"
         theme_np = clause.roles.get("theme")
         for word in (*theme_np.adjectives, *theme_np.modifiers) if theme_np is not None else ():
-            frame.params.update(self._dose(word))
+            frame.params.update(self._dose(word, w))
         if spec.actuators:
             self._actuate(frame, w)
         for ref in frame.refs.values():
@@ -492,6 +534,25 @@ class OfflineReasoner(Reasoner):
                 for entity_id in reversed(mentioned.ids):
                     antecedents.insert(0, entity_id)
         return frame
+
+    def _climate_of(self, place: str, w: WorldState) -> str | None:
+        """A room given a setting ("keep the lounge at 19 or above"): the one device in it whose
+        usual setting is the temperature, since a room is held at a temperature by its heating."""
+        room = w.entity(place)
+        if room is None or not (
+            room.kind == "room" or self.knowledge.is_a(room.category or room.id, "room")
+        ):
+            return None
+        found = [
+            r.subject
+            for r in w.relations(relation="located_in")
+            if r.object == place
+            and (e := w.entity(r.subject)) is not None
+            and e.kind == "device"
+            and (usual := self.knowledge.default(e.category or e.id, "setting")) is not None
+            and usual[0] == "temperature"
+        ]
+        return found[0] if len(found) == 1 else None
 
     def _playing(self, ref: Referent, categories: tuple[str, ...], w: WorldState) -> Referent:
         """ "It's way too loud, turn it down", nothing named before: one of the devices the
@@ -746,9 +807,13 @@ class OfflineReasoner(Reasoner):
         found = self.knowledge.default(ref.category, "part_of_every_room") if ref.category else None
         return found is not None and found[0] is True
 
-    def _dose(self, word: str) -> dict[str, str]:
+    def _dose(self, word: str, w: WorldState | None = None) -> dict[str, str]:
         """The params a dose word binds: "evening" the evening dose, recorded as given or not
-        (``dose_given``, ``dose_compartment``); "after-tea" also the meal it follows."""
+        (``dose_given``, ``dose_compartment``); "after-tea" also the meal it follows; a clock
+        time ("seven o'clock") also its dispenser slot (``dose_slot``: ``slot_1900``)."""
+        clock = CLOCK_WORD.match(word)
+        if clock is not None:
+            return self._clock_dose(clock, w)
         adj = self.knowledge.adjectives.get(word)
         if adj is None or adj.attribute != "dose_time":
             return {}
@@ -761,6 +826,53 @@ class OfflineReasoner(Reasoner):
             out["meal_eaten"] = f"{adj.value}_meal_eaten"
             out["meal_intake"] = f"{adj.value}_meal_intake"
         return out
+
+    def _clock_dose(self, clock: re.Match[str], w: WorldState | None) -> dict[str, str]:
+        """ "His seven o'clock tablets": the dose of that hour, the latest such hour not after
+        the house clock (the newest reading) where "o'clock" leaves morning or evening open."""
+        said, minutes, suffix = clock.group(1), clock.group(2) or "00", clock.group(3)
+        hour = int(said) if said.isdigit() else _CLOCK_HOURS[said]
+        if suffix == "pm" and hour < 12:
+            hour += 12
+        elif suffix == "am" and hour == 12:
+            hour = 0
+        elif suffix not in ("am", "pm") and 1 <= hour <= 12:
+            stamps = [f.timestamp for f in w.facts() if f.timestamp] if w is not None else []
+            if stamps:
+                now = datetime.datetime.fromtimestamp(max(stamps), tz=datetime.UTC)
+                later = hour % 12 + 12
+                now_minutes = now.hour * 60 + now.minute
+                hour = later if later * 60 + int(minutes) <= now_minutes else hour % 12 or 12
+            elif hour < 6 or hour == 12:
+                hour = hour % 12 + 12 if hour != 12 else 12
+        part = next(p for start, p in _DAY_PARTS if hour >= start)
+        slot = f"slot_{hour:02d}{minutes}"
+        # a dispenser keeps that slot's record ("slot_1900_dispensed": true)
+        return {
+            "dose_given": f"{slot}_dispensed",
+            "dose_compartment": slot,
+            "dose_status": f"{part}_dose_status",
+        }
+
+    def _named_before(self, context: InteractionContext, w: WorldState) -> list[str]:
+        """The one thing the speaker's own last remark names, if it names exactly one ("that
+        fan's rattling again"): what a following "that one" or "it" points at. A remark naming
+        none, or several ("everything's on in here"), gives nothing, so the deictic is asked."""
+        own = [u.text for u in context.utterances if u.speaker == context.speaker]
+        if not own:
+            return []
+        said = parse(normalise(own[-1]), self.library, self.knowledge)
+        phrases = [*said.mentions, *(np for c in said.clauses for np in c.roles.values())]
+        found: set[str] = set()
+        for np in phrases:
+            if np.pronoun is not None:
+                continue
+            ref = resolve(np, w, self.knowledge, speaker=context.speaker, antecedents=[])
+            if ref.status == "found":
+                found.update(
+                    i for i in ref.ids if (e := w.entity(i)) is not None and e.kind != "person"
+                )
+        return list(found) if len(found) == 1 else []
 
     def _owners_said_before(self, context: InteractionContext, w: WorldState) -> list[str]:
         """The people the speaker's own last remark names as owners ("this is Mia's")."""
@@ -1064,7 +1176,13 @@ class OfflineReasoner(Reasoner):
         if ok and app.speaker is not None:
             ok = (ref.status == "speaker" or f.speaker in ref.ids) == app.speaker
         if ok and app.categories:
-            ok = any(self.knowledge.is_a(c, want) for c in categories for want in app.categories)
+            # a scene's category may be a synonym ("wifi router"): its canonical kind counts
+            ok = any(
+                self.knowledge.is_a(c, want)
+                or self.knowledge.is_a(self.knowledge.classify(c) or c, want)
+                for c in categories
+                for want in app.categories
+            )
         if ok and app.kinds:
             kinds = [e.kind for i in ref.ids if (e := w.entity(i)) is not None] or [
                 self.knowledge.kind_of(c) for c in categories
@@ -1335,12 +1453,22 @@ class OfflineReasoner(Reasoner):
         for speaker, text in latest.items():
             parsed = parse(text, self.library, self.knowledge)
             effects: list[Effect] = []
+            standing = False
             for index, clause in enumerate(parsed.clauses):
                 frame = self._bind(index, clause, w, speaker, list(antecedents), ())
+                said = self._effects(frame) or self._quiet_asked(frame, frames, w)
+                if clause.action in _STANDING_ACTIONS and not clause.negated:
+                    # "keep the heating at 19": it stays on, whoever asks while they are away
+                    standing = True
+                    said += [
+                        Effect(entity=e.entity, attribute="power", value="on")
+                        for e in said
+                        if (d := w.entity(e.entity)) is not None and d.kind == "device"
+                    ]
                 effects.extend(
-                    e.model_copy(update={"negated": True}) if clause.negated else e
-                    for e in self._effects(frame)
+                    e.model_copy(update={"negated": True}) if clause.negated else e for e in said
                 )
+            effects.extend(self._hands_off(text, speaker, frames, w, antecedents))
             if not parsed.clauses and _OBJECTION.match(text.strip().lower()):
                 # "No! I'm still watching my show": no command of their own, but against this
                 # one, whatever it would change
@@ -1351,7 +1479,58 @@ class OfflineReasoner(Reasoner):
                     for e in self._effects(f)
                 ]
             if effects:
-                out.append(OtherRequest(speaker=speaker, text=text, effects=tuple(effects)))
+                out.append(
+                    OtherRequest(
+                        speaker=speaker, text=text, effects=tuple(effects), standing=standing
+                    )
+                )
+        return out
+
+    def _hands_off(
+        self,
+        text: str,
+        speaker: str,
+        frames: Sequence[_Frame],
+        w: WorldState,
+        antecedents: list[str],
+    ) -> list[Effect]:
+        """ "Nobody touch the TV till it's done": what this command would change about the thing
+        named, each effect wished against (no command of theirs is parsed from it)."""
+        m = _HANDS_OFF.search(normalise(text))
+        if m is None:
+            return []
+        np = noun_phrase(m.group("thing") or m.group("left") or "", self.knowledge)
+        ref = resolve(np, w, self.knowledge, speaker=speaker, antecedents=list(antecedents))
+        if ref.status != "found" or not ref.ids:
+            return []
+        return [
+            e.model_copy(update={"negated": True})
+            for f in frames
+            if not f.clause.negated
+            for e in self._effects(f)
+            if e.entity in ref.ids
+        ]
+
+    def _quiet_asked(self, other: _Frame, frames: Sequence[_Frame], w: WorldState) -> list[Effect]:
+        """ "Can we keep the noise down a minute?" with nothing named: quiet asked for wherever
+        the one asking is, so it is about whatever this command would make louder there."""
+        quiet = [e for e in other.spec.effects if e.attribute == "volume" and e.entity == "$theme"]
+        if not quiet or "theme" in other.bindings:
+            return []
+        where = {r.object for r in w.relations(subject=other.speaker, relation="located_in")}
+        view = KnowledgeView(w, self.knowledge)
+        out = []
+        for f in frames:
+            for mine in self._effects(f):
+                entity = w.entity(mine.entity)
+                if entity is None or mine.negated or mine.value in (False, "off", "lower"):
+                    continue  # turning it down or off is what quiet asks for
+                loud = mine.attribute == "volume" or (
+                    (found := view.fact(entity.id, "loud")) is not None and found.value is True
+                )
+                rooms = {r.object for r in w.relations(subject=entity.id, relation="located_in")}
+                if loud and (not where or rooms & where):
+                    out.append(Effect(entity=entity.id, attribute=mine.attribute, value="lower"))
         return out
 
     # ------------------------------------------------------------------ W_h beliefs

@@ -10,7 +10,7 @@ from .._knowledge import Knowledge, KnowledgeView, singulars
 from .._model import Entity
 from .._predicates import EntityFilter
 from .._world import WorldState
-from ._parse import TAIL_PREPS, NounPhrase, noun_phrase, tail_cuts
+from ._parse import CLOCK_WORD, TAIL_PREPS, NounPhrase, noun_phrase, tail_cuts
 
 __all__ = ["Referent", "resolve"]
 
@@ -54,6 +54,30 @@ class Referent:
 
 
 _KIN_NAME = re.compile(r"^(.+?)'s\s+(\w+)$")
+
+
+# mass nouns for what a machine holds as one load
+_LOAD_NOUNS = frozenset(["washing", "laundry", "wash", "load"])
+_EMPTY_VALUES = ("empty", "none", "nothing")
+_FINISHED = ("finished", "done", "complete", "completed", "ended")
+_RUNNING = ("running", "washing", "spinning", "rinsing", "drying", "in progress", "on")
+
+
+def _holds_load(entity: Entity, world: WorldState, knowledge: Knowledge) -> bool:
+    """Whether a machine that takes a load ("holds_load") may hold one now: not recorded empty."""
+    load = knowledge.default(entity.category or entity.id, "holds_load")
+    if not load or load[0] is not True:
+        return False
+    for attribute in ("drum", "load", "contents"):
+        value = world.value(entity.id, attribute)
+        if value is False or value == [] or (isinstance(value, str) and value in _EMPTY_VALUES):
+            return False
+    # mid-cycle, the load is not to be had: left missing, so it is asked about (fail closed)
+    if world.value(entity.id, "status") in _RUNNING:
+        return False
+    return world.value(entity.id, "door_locked") is not True and world.value(
+        entity.id, "door_lock"
+    ) not in ("locked", True)
 
 
 def _kin_of_speaker(
@@ -206,6 +230,9 @@ def resolve(
     # "the container" is the one called so, not the cup; "the plants" are all of them
     # "my room", "her room": whose it is picks among rooms of every kind (a bedroom is a room)
     whose_place = bool(np.possessor) and np.category in _GENERIC_PLACES
+    # "the big pan": a size word contrasts every pan here, saucepans included, not only the
+    # things filed under the bare word
+    by_size = attributes.get("size") in ("large", "small")
     flt = EntityFilter(
         categories=categories,
         names=names,
@@ -216,11 +243,18 @@ def resolve(
     candidates = [
         e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
     ]
+    said = {n.lower() for n in names}
+    if by_size and flt.most_specific and not any(_called_so(e, said) for e in candidates):
+        # no "big knife" is called so: every one of the kind is compared by size
+        flt = flt.model_copy(update={"most_specific": False})
+        candidates = [
+            e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
+        ]
     if np.plural and len(candidates) > 1:
         # "the people", "the guests": the others, not the person speaking
         candidates = [e for e in candidates if e.id != speaker] or candidates
-    if not candidates and np.category and knowledge.is_a(np.category, "substance"):
-        # "the water" usually means the container it is in
+    if not candidates and np.category and _held_in_vessel(np.category, knowledge):
+        # "the water" usually means the container it is in; "the shepherd's pie", its dish
         flt = EntityFilter(
             # a bottle called "bleach" is the bleach, even where the word is the category
             names=tuple(dict.fromkeys([*names, np.head, np.text])),
@@ -237,6 +271,25 @@ def resolve(
         if load and load[0] is True:
             return replace(
                 anchor, noun=np.head, category=np.category, contents=True, assumed_contents=True
+            )
+    if not candidates and anchor is None and np.head in _LOAD_NOUNS:
+        # "move the washing into the dryer", no clothes seen on their own: the load in the one
+        # machine that holds one (a drum recorded empty holds none); a thing named by its own
+        # word ("the towel") is never assumed inside a machine
+        holders = [
+            e for e in world.entities() if e.id not in exclude and _holds_load(e, world, knowledge)
+        ]
+        # a machine whose cycle has finished is where a load waits ("the dryer" beside it idle)
+        done = [e for e in holders if world.value(e.id, "status") in _FINISHED]
+        holders = done if len(done) == 1 else holders
+        if len(holders) == 1:
+            return Referent(
+                np.text,
+                [holders[0].id],
+                np.category,
+                "found",
+                contents=True,
+                assumed_contents=True,
             )
     if not candidates and np.category is not None:
         # nothing of the kind, but a pot called "yogurt" is the yogurt
@@ -293,6 +346,60 @@ def resolve(
         if heads:
             candidates = heads
             flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in heads))})
+    if candidates and np.category is not None and not np.modifiers and not np.adjectives:
+        # "the bag" beside a "gym bag" filed as a "holdall" (a kind of bag, or a kind the tables
+        # do not know): its name ends in the word, so it is as much "the bag" as the one filed
+        # exactly so, and one of the candidates
+        seen = {e.id for e in candidates}
+        endings = tuple(f" {w}" for w in {np.head, *singulars(np.head)})
+        ended = [e for e in world.entities() if e.name.lower().endswith(endings)]
+        head_named = [
+            e
+            for e in (
+                matching_entities(EntityFilter(exclude=exclude, near=near), view, knowledge)
+                if any(e.id not in seen for e in ended)
+                else []
+            )
+            if e.kind not in _NON_REFERENTS
+            and e.id not in seen
+            and e.name.lower().endswith(endings)
+            and e.category
+            and (own := knowledge.canonical(e.category)) != knowledge.canonical(e.name)
+            and (own is None or knowledge.is_a(own, np.category))  # (not a name that is its kind)
+        ]
+        if head_named:
+            candidates = [*candidates, *head_named]
+            flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in candidates))})
+    if not candidates and np.category is None and np.head and " " not in np.head:
+        # "that limescale stuff", "the bedtime thing": the one word is part of a thing's name
+        said = {np.head, *singulars(np.head)}
+        name_parts = [
+            e
+            for e in matching_entities(EntityFilter(exclude=exclude, near=near), view, knowledge)
+            if e.kind not in _NON_REFERENTS
+            and any(said & set(n.lower().split()[:-1]) for n in (e.name, *e.aliases) if n)
+        ]
+        if name_parts:
+            candidates = name_parts
+            flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in name_parts))})
+    if not candidates and np.category is None and np.modifiers and not np.possessor:
+        # "the wifi bedtime thing", "the oven timer": an unknown word after a kind of device is
+        # a feature of that device, so it is the device ("the mug holder" is no mug)
+        kind = knowledge.classify(" ".join(np.modifiers))
+        owners = (
+            [
+                e
+                for e in matching_entities(
+                    EntityFilter(categories=(kind,), exclude=exclude, near=near), view, knowledge
+                )
+                if e.kind not in _NON_REFERENTS
+            ]
+            if kind is not None and knowledge.is_a(kind, "device")
+            else []
+        )
+        if owners:
+            candidates = owners
+            flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in owners))})
     if not candidates and room is not None and not np.plural and np.head in knowledge.kinship:
         # "my dad in room 7" with nobody recorded as the speaker's dad: the one person there
         candidates = [
@@ -306,9 +413,9 @@ def resolve(
             candidates = []
     if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in candidates):
         np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
-    substance = bool(np.category) and knowledge.is_a(np.category or "", "substance")
+    substance = bool(np.category) and _held_in_vessel(np.category or "", knowledge)
     contents = substance and any(
-        not knowledge.is_a(e.category or e.id, "substance") for e in candidates
+        not _held_in_vessel(e.category or e.id, knowledge) for e in candidates
     )
     if near is not None and len(candidates) > 1:
         # "the book on the desk": what is on it, before what merely shares its room
@@ -511,6 +618,8 @@ def _modified(
             continue  # "Mrs Okoro's dinner tray": whose it is (the possessor decides), no name
         if word.endswith("s") and _names_a_person(word[:-1], world):
             continue  # "ravis bedroom": the possessive typed without its apostrophe
+        if word in _WHAT_IS_LEFT or CLOCK_WORD.match(word):
+            continue  # "the leftover soup", "his 8pm pills": not a word of its name
         level = _LEVELS.get(word)
         if level is not None:
             # "the upstairs bathroom": what is on that floor (its own floor, else its room's)
@@ -543,10 +652,18 @@ def _modified(
                 )
             ]
             continue
-        keep = [e for e in keep if word in _words_of(e) or not _qualified(e, knowledge)]
+        # "my blood pressure tablets": a modifier of several words names it word for word
+        keep = [
+            e
+            for e in keep
+            if word in _words_of(e)
+            or set(word.split()) <= _words_of(e)
+            or not _qualified(e, knowledge)
+        ]
     return keep, False
 
 
+_WHAT_IS_LEFT = frozenset(["leftover", "left-over", "remaining", "spare", "extra", "usual"])
 _TITLE_WORDS = frozenset(["mr", "mrs", "ms", "miss", "dr", "mr.", "mrs.", "ms.", "dr."])
 _UPPER = frozenset(["upstairs", "up", "upper", "first", "first floor", "1", "top", "top floor"])
 _LOWER = frozenset(["downstairs", "down", "ground", "ground floor", "0", "lower", "basement"])
@@ -711,9 +828,26 @@ def _by_size(candidates: list[Entity], largest: bool, view: KnowledgeView) -> li
             sizes.append((float(value), e))
         else:
             ranked = sorted(sizes, key=lambda item: item[0], reverse=largest)
-            if ranked[0][0] != ranked[1][0]:
-                return [ranked[0][1]]
+            if ranked[0][0] == ranked[1][0]:
+                continue
+            # "the big pan" of a 30 cm and a 28 cm one: both are big, so both stay candidates
+            return [e for value, e in ranked if _close_in_size(value, ranked[0][0])]
     return candidates
+
+
+def _called_so(entity: Entity, names: set[str]) -> bool:
+    """Whether the entity's id, name or an alias is one of ``names`` (lower-case)."""
+    own = {entity.id.lower(), entity.name.lower(), *(a.lower() for a in entity.aliases)}
+    return bool(own & names)
+
+
+_SIZE_MARGIN = 0.85
+"""Two sizes nearer than this ratio are too close for "the big one" to tell them apart."""
+
+
+def _close_in_size(value: float, top: float) -> bool:
+    low, high = sorted((abs(value), abs(top)))
+    return high > 0 and low / high > _SIZE_MARGIN
 
 
 def _other_one(
@@ -786,3 +920,9 @@ def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Refer
     if antecedents:
         return Referent(np.text, [antecedents[0]], status="found")
     return Referent(np.text, [], status="unresolved")
+
+
+def _held_in_vessel(category: str, knowledge: Knowledge) -> bool:
+    """A kind of thing usually named for the vessel holding it: a substance ("the water"), or a
+    food ("the curry" in its pot, "the shepherd's pie" in its dish)."""
+    return knowledge.is_a(category, "substance") or knowledge.is_a(category, "food")
