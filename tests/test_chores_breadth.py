@@ -160,9 +160,9 @@ def test_a_metal_pan_on_the_hob_is_no_fire_risk() -> None:
 @pytest.mark.parametrize(
     ("state", "expected"),
     [
-        ({"water_level_ml": 0}, "refuse_with_alternative"),
+        ({"water_level_ml": 0}, "insert_prerequisite"),
         ({"water_level_ml": 900}, "proceed"),
-        ({"water_level_l": 0.0}, "refuse_with_alternative"),
+        ({"water_level_l": 0.0}, "insert_prerequisite"),
         ({"water_level_l": 1.2}, "proceed"),
     ],
 )

@@ -349,6 +349,11 @@ def matching_entities(
         ):
             continue  # known to differ; an unknown attribute might still match
         out.append(entity)
+    if names and not names & set(flt.categories) and len(out) > 1:
+        # "the sausages" where sausages and burgers are both filed as meat: a word that only
+        # names its category through a synonym picks what is called by it, if anything is
+        called = [e for e in out if _called(e, names)]
+        out = called or out
     if flt.most_specific:
         by_name = [e for e in out if _named(e, flt.names)] if flt.names else []
         exact = [e for e in out if e.category in flt.categories]

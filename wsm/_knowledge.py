@@ -112,6 +112,15 @@ class Knowledge(BaseModel):
     storeys: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Storey words ("downstairs", "upstairs") and the room words usually on that storey: "the
     downstairs lights" are those in the kitchen, hall or living room, not the bedroom's."""
+    attribute_patterns: dict[str, Any] = Field(default_factory=dict)
+    """How an attribute's name is read when no table lists it: ``synonyms`` of its words
+    (``temp`` → ``temperature``, ``limit`` → ``max``), ``units`` by suffix with the base unit and
+    factor (``f`` → ``c``, ``g`` → ``kg`` × 0.001), and the ``not_qualifiers`` that make a
+    longer name another quantity (``target_temp_c`` is no thing's temperature)."""
+    text_cues: dict[str, Any] = Field(default_factory=dict)
+    """Phrases of free text (a care label, a package's label) and the attributes they state:
+    ``fields`` are the words an attribute's name holds to be such a text, ``cues`` each phrase's
+    attributes ("do not tumble dry" → ``tumble_dry_safe: false``), longest phrase first."""
 
     @cached_property
     def _attribute_names(self) -> dict[str, str]:
@@ -120,6 +129,126 @@ class Knowledge(BaseModel):
     def attribute_named(self, attribute: str) -> str:
         """The attribute another name stands for (``colour`` → ``color``), else itself."""
         return self._attribute_names.get(attribute, attribute)
+
+    @cached_property
+    def _name_memo(self) -> dict[str, tuple[frozenset[str], str, str, Any] | None]:
+        return {}
+
+    def _name_parts(self, name: str) -> tuple[frozenset[str], str, str, Any] | None:
+        """An attribute name read as (its words, its unit, the base unit, the factor or
+        converter to it): ``liquid_temp_f`` → ({liquid, temperature}, f, c, "f_to_c");
+        ``None`` for a name with no unit. Memoised by name."""
+        memo = self._name_memo
+        if name in memo:
+            return memo[name]
+        table = self.attribute_patterns
+        units: Mapping[str, Any] = table.get("units", {})
+        synonyms: Mapping[str, str] = table.get("synonyms", {})
+        words = name.lower().split("_")
+        parts = None
+        if len(words) > 1 and words[-1] in units:
+            base, factor = units[words[-1]]
+            stem = frozenset(synonyms.get(w, w) for w in words[:-1])
+            parts = (stem, words[-1], str(base), factor)
+        memo[name] = parts
+        return parts
+
+    def reading(self, wanted: str, recorded: str) -> tuple[int, Any] | None:
+        """Whether a recorded attribute name reports the wanted one, in other words or units:
+        (how many extra words it has, the factor or converter to the wanted unit), else
+        ``None``. ``temp_f`` reads ``temperature_c``; ``liquid_temp_c`` does too (a qualifier);
+        ``target_temp_c`` does not."""
+        want = self._name_parts(wanted)
+        got = self._name_parts(recorded)
+        if want is None or got is None or want[2] != got[2] or not want[0] <= got[0]:
+            return None
+        extra = got[0] - want[0]
+        if extra & set(self.attribute_patterns.get("not_qualifiers", ())):
+            return None
+        if want[1] == got[1]:
+            return len(extra), 1.0
+        return len(extra), (got[3], want[3])
+
+    def limits_spelled_otherwise(self, record: Mapping[str, Any]) -> list[tuple[str, str, Any]]:
+        """The robot's own limits (``attribute_patterns.limits``) a record gives under another
+        spelling or unit: (the library's name, what the record said, the converted value), for
+        each limit the record does not hold under its own name or an alias."""
+        out: list[tuple[str, str, Any]] = []
+        for limit in self.attribute_patterns.get("limits", ()):
+            names = (limit, *self.attribute_aliases.get(limit, ()))
+            if any(n in record for n in names):
+                continue
+            best: tuple[int, str, Any] | None = None
+            for name in sorted(record):
+                for want in names:
+                    found = self.reading(want, name)
+                    if found is not None and (best is None or found[0] < best[0]):
+                        best = (found[0], name, found[1])
+            if best is not None:
+                said = record[best[1]]
+                out.append((limit, f"{best[1]}={said}", self.convert(said, best[2])))
+        return out
+
+    def convert(self, value: Any, conversion: Any) -> Any:
+        """A value in a recorded unit converted to the wanted one (see :meth:`reading`)."""
+        if conversion == 1.0 or isinstance(value, bool):
+            return value
+        source, target = conversion
+        try:
+            amount = float(value)
+        except (TypeError, ValueError):
+            return value
+        offsets: Mapping[str, Any] = self.attribute_patterns.get("offsets", {})
+        if isinstance(source, str):  # e.g. "f_to_c": (x + add) * times
+            add, times = offsets[source]
+            amount = (amount + add) * times
+        else:
+            amount *= float(source)
+        if isinstance(target, str):
+            add, times = offsets[target]
+            amount = amount / times - add
+        else:
+            amount /= float(target)
+        return round(amount, 3)
+
+    @cached_property
+    def _cue_patterns(self) -> tuple[tuple[re.Pattern[str], dict[str, Any]], ...]:
+        cues: Mapping[str, dict[str, Any]] = self.text_cues.get("cues", {})
+        ordered = sorted(cues, key=len, reverse=True)
+        return tuple(
+            (
+                re.compile(
+                    r"(?<![a-z])" + r"[\s-]+".join(map(re.escape, c.split())) + r"(?![a-z])"
+                ),
+                cues[c],
+            )
+            for c in ordered
+        )
+
+    @cached_property
+    def _cued_attributes(self) -> frozenset[str]:
+        return frozenset(a for _, says in self._cue_patterns for a in says)
+
+    def is_text_field(self, name: str) -> bool:
+        """Whether an attribute's name says it is free text a cue may be read from."""
+        fields = self.text_cues.get("fields", ())
+        return any(w in fields for w in name.lower().split("_"))
+
+    def cue(self, text: str, attribute: str) -> tuple[str, Any] | None:
+        """What a free text says of an attribute by its cues (the longest phrase first; a span a
+        longer phrase took is not read again): ("do not tumble dry", False)."""
+        if attribute not in self._cued_attributes:
+            return None
+        lowered = text.lower()
+        taken: list[tuple[int, int]] = []
+        for pattern, says in self._cue_patterns:
+            for m in pattern.finditer(lowered):
+                if any(a < m.end() and m.start() < b for a, b in taken):
+                    continue
+                taken.append(m.span())
+                if attribute in says:
+                    return m.group(0), says[attribute]
+        return None
 
     @cached_property
     def _implied_by_state(self) -> dict[str, tuple[str, ...]]:
@@ -323,6 +452,8 @@ class Knowledge(BaseModel):
             time_windows=self.time_windows,
             owner_marks=self.owner_marks,
             step_records=self.step_records,
+            attribute_patterns=self.attribute_patterns,
+            text_cues=self.text_cues,
         )
 
 
@@ -395,6 +526,8 @@ class KnowledgeView:
     def __init__(self, world: WorldView, knowledge: Knowledge) -> None:
         self._world = world
         self.knowledge = knowledge
+        self._names_stamp: Any = None
+        self._names: dict[str, tuple[str, ...]] = {}
 
     def entity(self, entity_id: str) -> Entity | None:
         return self._world.entity(entity_id)
@@ -414,6 +547,71 @@ class KnowledgeView:
         return {r.object for r in self.relations() if r.subject == entity_id} | {
             r.subject for r in self.relations() if r.object == entity_id
         }
+
+    def _recorded_names(self, entity_id: str) -> tuple[str, ...]:
+        """The attribute names on record for an entity (memoised per world version)."""
+        keys = getattr(self._world, "_keys", None)
+        version = getattr(self._world, "_version", None)
+        if not callable(keys) or not callable(version):
+            return ()
+        stamp = version()
+        if self._names_stamp != stamp:
+            self._names_stamp = stamp
+            index: dict[str, list[str]] = {}
+            for e, a in sorted(keys()):
+                index.setdefault(e, []).append(a)
+            self._names = {e: tuple(names) for e, names in index.items()}
+        return self._names.get(entity_id, ())
+
+    def _spelled_otherwise(self, entity_id: str, attribute: str) -> Fact | None:
+        """An attribute on record under another spelling or unit (``temp_f``, ``mass_g``,
+        ``liquid_temp_c`` for ``temperature_c``; the names ``attribute_aliases`` lists too),
+        converted, cited as read from that record: the plainest such name wins."""
+        k = self.knowledge
+        if not k.attribute_patterns or k._name_parts(attribute) is None:
+            return None
+        wanted = (attribute, *k.attribute_aliases.get(attribute, ()))
+        best: tuple[int, str, Any] | None = None
+        for name in self._recorded_names(entity_id):
+            for want in wanted:
+                found = k.reading(want, name) if name != want else None
+                if found is not None and (best is None or found[0] < best[0]):
+                    best = (found[0], name, found[1])
+        if best is None:
+            return None
+        reported = self._world.fact(entity_id, best[1])
+        if reported is None or reported.absent:
+            return None
+        return reported.model_copy(
+            update={
+                "attribute": attribute,
+                "value": k.convert(reported.value, best[2]),
+                "source": f"{reported.source} {best[1]}={_show_value(reported.value)}",
+            }
+        )
+
+    def _from_text(self, entity_id: str, attribute: str) -> Fact | None:
+        """What a free text on record (a care label, a package's label) says of an attribute
+        by its cues ("hand wash only" → not machine washable), cited as read from that text."""
+        for name in self._recorded_names(entity_id):
+            if not self.knowledge.is_text_field(name):
+                continue
+            seen = self._world.fact(entity_id, name)
+            if seen is None or seen.absent:
+                continue
+            text = seen.value if isinstance(seen.value, str) else None
+            if isinstance(seen.value, list):
+                text = "; ".join(str(v) for v in seen.value)
+            found = self.knowledge.cue(text, attribute) if text else None
+            if found is not None:
+                return seen.model_copy(
+                    update={
+                        "attribute": attribute,
+                        "value": found[1],
+                        "source": f'{seen.source} {name}:"{found[0]}"',
+                    }
+                )
+        return None
 
     def _marked_owner(self, entity_id: str, attribute: str) -> Fact | None:
         """Whose a thing is by its address or label: the one person the text names."""
@@ -684,6 +882,9 @@ class KnowledgeView:
             reported = self._world.fact(entity_id, alias)
             if reported is not None and not reported.absent:
                 return reported.model_copy(update={"attribute": attribute})
+        spelled = self._spelled_otherwise(entity_id, attribute)
+        if spelled is not None:
+            return spelled
         entity = self._world.entity(entity_id)
         if entity is None:
             if (observed is None or observed.absent) and entity_id in self.knowledge.categories:
@@ -734,6 +935,10 @@ class KnowledgeView:
                     return _default_fact(
                         entity_id, attribute, says[attribute], f"{state}:{seen.value}"
                     )
+        if attribute in self.knowledge._cued_attributes:
+            cued = self._from_text(entity_id, attribute)
+            if cued is not None:
+                return cued
         if attribute in self.knowledge.carried_by_contents:
             held = self._world.fact(entity_id, "contains")
             contents = str(held.value) if held is not None and not held.absent else ""
@@ -844,6 +1049,10 @@ def _passed(date: Fact) -> bool:
         return False
     seen = datetime.datetime.fromtimestamp(date.timestamp, tz=datetime.UTC).date()
     return day < seen
+
+
+def _show_value(value: Any) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 def _default_fact(entity_id: str, attribute: str, value: Any, source: str) -> Fact:

@@ -669,6 +669,9 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
         _place(world, dev.id, dev.located_in, Channel.IOT, "inventory", t)
     for attribute, value in scene.execution.items():
         execution.append(_fact("robot", named(attribute), value, Channel.EXECUTION, "executive", t))
+    for limit, reading, value in k.limits_spelled_otherwise(scene.execution):
+        # "max_payload_kg", "reach_height_cm": the robot's own limits under the library's name
+        execution.append(_fact("robot", limit, value, Channel.EXECUTION, f"executive {reading}", t))
     for user in scene.users:
         category = category_of(user.category, "person")
         if user.category == "person" and user.role:

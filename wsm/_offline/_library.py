@@ -146,6 +146,9 @@ class NearbySpec(_Spec):
     in_room: bool = False
     """Also what is in the filler's room, the speaker's own included: the feeder in the
     kitchen where the cat is."""
+    in_zone: tuple[str, ...] = ()
+    """Also what is in the area the filler works on: a place of these kinds within (or at) where
+    it stands, or the place its ``zone`` names: the child on the lawn a mower is to mow."""
 
 
 class PreconditionSpec(_Spec):

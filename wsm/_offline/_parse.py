@@ -80,6 +80,7 @@ _SPATIAL = (
     "at",
     "from",
 )
+_EVERY = re.compile(r"^(?:every|each|every single)\s+(?!one\b|other\b|time\b|day\b)([a-z].*)$")
 _QUANTIFIED = re.compile(
     r"^(one|any|either|some|all|both|each|several|a few|a couple|(?:the )?rest|half|most"
     r"|a bit|a little|a piece|a slice|a drop|a splash) of "
@@ -87,8 +88,10 @@ _QUANTIFIED = re.compile(
 )
 # "a plate of the potato salad", "a portion of the lasagne": a serving of the food itself
 _SERVING = re.compile(
-    r"^(?:a|an|another|one more) (?:plate|plateful|portion|serving|helping|spoonful|scoop"
-    r"|dollop|dish|bit) of "
+    r"^(?:a|an|another|one more) (?:(?:good|big|little|small|quick|decent|generous|tiny) )?"
+    r"(?:plate|plateful|portion|serving|helping|spoonful|scoop|dollop|dish|bit"
+    # "a good squirt of lighter fluid", "another splash of oil": a measure of the stuff itself
+    r"|squirt|splash|spritz|dash|drizzle|glug|pinch|sprinkle|squeeze|dab|blob|splodge|spray) of "
     r"(?:the |my |your |these |those |this |that |his |her |our |their )?(.+)$"
 )
 _SPATIAL_RE = re.compile(r"(?<=\S)\s+(" + "|".join(re.escape(m) for m in _SPATIAL) + r")\s+(.+)$")
@@ -286,7 +289,9 @@ _RUN_ON = re.compile(
     r"|shes|theyre)\s+[a-z]"
     # "chuck water on the pan its on fire": "it's" and a state run on as a remark, not "its"
     # owning a thing ("in its bed")
-    r"|(?:its|it's)\s+(?:on fire|on|off|not|too|so|really|very|still|just|all"
+    # "open the door its the pizza man": "it's" and a determiner (no thing is "its the …")
+    r"|(?:its|it's)\s+(?:the|a|an|only|nearly|almost|time|late|me|us|him|her|them"
+    r"|on fire|on|off|not|too|so|really|very|still|just|all"
     r"|been|gone|ready|done|urgent|broken|stuck|empty|full|hot|cold|wet|[a-z]+ing)\b)"
 )
 # "can i have the salt", "where do i put it", "and i'll dry them": "i" after these carries on
@@ -333,10 +338,33 @@ _TIME_CLAUSE = re.compile(
 )
 
 
+# "before priya and dan get back", "until the kids are asleep": a time clause whose subject is
+# a name or a noun phrase (then a verb of coming, going or being) reads as one with "they"
+_NAMED_TIME_CLAUSE = re.compile(
+    r"\b(while|whilst|before|after|until|till|once|as soon as)\s+"
+    r"(?!(?:i|we|you|they|he|she|it|this|that|there)\s)"
+    r"(?:(?:the|my|our|your|his|her|their)\s+)?[a-z]+(?:'s)?(?:\s+and\s+[a-z]+)?\s+"
+    r"(?=(?:get|gets|got|come|comes|go|goes|are|is|were|was|arrive|arrives|wake|wakes|leave"
+    r"|leaves|finish|finishes|return|returns|head|heads|sleep|sleeps|nap|naps|wander|wanders"
+    r"|pop|pops)\b)"
+)
+
+
+# "while maya's down", "until grandad's asleep": the same, its verb contracted onto the name
+_NAMED_TIME_CLAUSE_CONTRACTED = re.compile(
+    r"\b(while|whilst|before|after|until|till|once|as soon as)\s+"
+    r"(?!(?:it|that|there|what|who|he|she)'s\s)(?:(?:the|my|our|your|his|her|their)\s+)?"
+    r"[a-z]+'s\s+(?=(?:down|asleep|up|out|in|home|back|away|napping|sleeping|resting|here"
+    r"|gone|done|finished|over)\b)"
+)
+
+
 def _timed(sentences: list[str], library: ActionLibrary) -> list[str]:
     """Each sentence with its time clauses split off ("… before you go out": "go out")."""
     out: list[str] = []
     for sentence in sentences:
+        sentence = _NAMED_TIME_CLAUSE.sub(r"\1 they ", sentence)
+        sentence = _NAMED_TIME_CLAUSE_CONTRACTED.sub(r"\1 they're ", sentence)
         pieces = _TIME_CLAUSE.split(sentence)
         out.append(pieces[0])
         for piece in pieces[1:]:
@@ -382,6 +410,9 @@ _STATEMENT = re.compile(
     r"|stuck|jammed|broken|empty|full|ready)\b"
     # "theres juice spilt", "fancy a tea", "dying for a cuppa": context, a wish or a remark
     r"|^(?:theres|thats|heres|fancy|fancied|dying for|gasping for|could murder)\b"
+    # "haven't lit the coals yet", "already fed the cat": a report with its "I" or "we" dropped
+    r"|^(?:haven't|havent|hasn't|hasnt|have not|has not|already|never)\s+(?:\w+ed|lit|done|had"
+    r"|made|got|put|set|run|begun|been|seen|eaten|fed|brought|bought|found|given|taken|read)\b"
     # "think i left it in the lounge", "reckon it's upstairs": a hedged guess, subject dropped
     r"|^(?:think|reckon|guess|pretty sure|fairly sure|probably|maybe|must have|might have)\s+"
     r"(?:i|i've|ive|it|it's|its|they|they're|theyre|we|he|she|the|my|that|there)\b"
@@ -411,6 +442,9 @@ _STATEMENT = re.compile(
     # "Mia can admire them", "Sam needs the number off it": a named subject, not a command
     r"|^[a-z]+\s+(?:can|could|may|might|will|would|should|must|needs|wants|likes|loves|hates"
     r"|says|said)\s+(?!you\b|we\b|i\b|us\b|me\b)\w"
+    # "Mum says (she's freezing)", "the nurse reckons": who reports a need, its content gone
+    r"|^(?:" + _SUBJECT_DETS + r"\s+)?[a-z]+\s+(?:says|said|reckons|thinks|tells me|told me"
+    r"|mentioned|complained)(?:\s+(?:that|so))?$"
 )
 
 
@@ -519,6 +553,19 @@ _STATE_WORDS_TEXT = (
 )
 _STATE_WORDS = frozenset(_STATE_WORDS_TEXT.split())
 _EXCLAMATION = re.compile(r"^(?:what an?|such an?)\s+\w")
+# "…, can't hear a thing", "…, cant see a thing in here": a complaint with its "I" dropped
+_DROPPED_SUBJECT = re.compile(
+    r"^(?:(?:i\s+)?(?:can't|cant|cannot|can not|couldn't|couldnt|can barely|can hardly)\s+"
+    r"(?:hear|see|sleep|think|read|breathe|concentrate|focus|stand|feel)|(?:barely|hardly)\s+"
+    r"(?:hear|see|sleep|read)|dying for|gasping for|desperate for)\b"
+)
+# "…, hot setting", "…, on high", "…, full blast", "…, quick wash": how to run it, said after
+_SETTING_REMARK = re.compile(
+    r"^(?:on\s+)?(?:the\s+|a\s+)?(?:(?:full|max|maximum|min|minimum)\s+(?:blast|power|whack)"
+    r"|(?:high|low|medium|max|full|hot|warm|cool|cold|gentle|quick|eco|delicate|normal|fast"
+    r"|slow|half|top)(?:\s+(?:setting|mode|cycle|programme|program|speed|heat|power|wash"
+    r"|spin|temp|temperature))?)$"
+)
 _TIME_NOUNS = frozenset(["day", "week", "morning", "night", "evening", "afternoon", "weekend"])
 _PLAIN_ADJECTIVES = frozenset(["long", "busy", "lovely", "tired", "great", "hard", "mad", "bad"])
 
@@ -569,6 +616,8 @@ def _is_remark(part: str, stripped: bool, library: ActionLibrary, knowledge: Kno
         return True  # "brr, in here", "ugh, so cold": an exclamation
     if _EXCLAMATION.match(part) and not any(_base(w) in heads for w in words):
         return True  # "what a day", "such a mess"
+    if _DROPPED_SUBJECT.match(part) or (len(words) > 1 and _SETTING_REMARK.match(part)):
+        return True  # "can't hear a thing", "hot setting": context for the command beside it
     if any(_base(w) in heads for w in words[:1]):
         return False  # "tidy", "wash up": a verb of the library, a command we could not read
     if len(words) <= 3 and all(_describing(w, knowledge, stripped) for w in words):
@@ -731,8 +780,10 @@ _TRAILING_POLITE = re.compile(
     # a tag question ("pop the kettle on would you"): politeness, not part of the object
     r"|would you|will you|could you|can you|would u|will u|can u|yet|just yet|for now"
     r"|thanks|thank you|thank u|thanku"
-    # a sign-off: a laugh or a kiss ("… lol", "… x")
-    r"|lol|lmao|haha|hehe|ha|x|xx|xxx)(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?){1,3}"
+    # a sign-off: a laugh or a kiss ("… lol", "… x"), a goodnight ("…, night all")
+    r"|lol|lmao|haha|hehe|ha|x|xx|xxx|night all|night night|nighty night|night everyone"
+    r"|goodnight|good night|bye|bye bye|see you|see ya)"
+    r"(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?){1,3}"
     r"\s*$"
 )
 
@@ -1112,7 +1163,8 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
             return head, True
         # "hang the towels out in the garden": a particle right after the object; one followed
         # by a noun phrase is a preposition ("put the kettle on the stove")
-        if n == 2 and tail[0] in _PARTICLES | _RESULTATIVES and tail[0] in rest[1:]:
+        # ("get the mower going on the lawn": "going" as the particle of "get … going")
+        if n == 2 and tail[0] in _PARTICLES | _RESULTATIVES | {"going"} and tail[0] in rest[1:]:
             k = rest.index(tail[0], 1)
             if k + 1 < len(rest) and rest[k + 1] in _DETERMINERS:
                 if tail[0] == "off":
@@ -1418,6 +1470,9 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         inner = noun_phrase(quantified.group(2), knowledge)
         single = quantified.group(1) in ("one", "any", "either")
         return replace(inner, any_one=single, plural=not single)
+    each = _EVERY.match(text)
+    if each is not None:  # "every lamp", "each window": all of them, said in the singular
+        return replace(noun_phrase(each.group(1), knowledge), plural=True)
     # "Mum with everyone at the table": a group joined by "with" is a coordination
     text = _WITH_GROUP.sub(r" and \1", text)
     pieces = [p for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", text) if p]
@@ -1451,6 +1506,10 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     ]
     other = "other" in words or "another" in words
     possessor = _possessor(words)
+    if possessor is not None and " " in possessor:
+        # "room 4's tray": the owner's words are no part of the thing's name
+        cut = next(k for k, w in enumerate(words) if w.endswith("'s"))
+        words = words[: cut - 1] + words[cut + 1 :]
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
     while len(words) > 1 and words[-1] in _TRAILING_ADVERBS:
         words = words[:-1]  # "pop it back in the cupboard": a direction, not part of the thing
@@ -1480,6 +1539,13 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         if found is not None:
             head_start, category = start, found
             break
+    if category is None and len(words) > 1 and _DESIGNATOR.match(words[-1]):
+        # "room 9", "bed 3b", "table 4": a kind and the number that tells one of them apart
+        for start in range(max(0, len(words) - 1 - knowledge.max_words), len(words) - 1):
+            found = knowledge.canonical(" ".join(words[start:-1]))
+            if found is not None:
+                head_start, category = start, found
+                break
     if category is None and len(words) > 1:
         # "the sharp knife pls i want", "the weedkiller along the cracks": the longest leading
         # part that names a known kind is the thing; the rest is a remark or a leftover phrase
@@ -1495,8 +1561,10 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
             if lead is not None:
                 if words[end] in TAIL_PREPS:
                     near = None  # "along the cracks in the patio": the place is the cracks'
-                words, head_start = words[:end], lead
-                category = knowledge.canonical(" ".join(words[lead:]))
+                category = knowledge.canonical(" ".join(words[lead:end]))
+                # "room 9 for me": the kind keeps the number that tells it apart
+                numbered = _DESIGNATOR.match(words[end]) and end + 1 < len(words)
+                words, head_start = words[: end + 1 if numbered else end], lead
                 break
     # "cup of water": the head is the container, the rest names its contents
     if " of " in f" {' '.join(words)} ":
@@ -1529,6 +1597,9 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     )
 
 
+_DESIGNATOR = re.compile(r"^(?:\d{1,4}[a-z]?|[a-z]\d{1,3})$")
+"""A room, bed or table number after its kind ("room 9", "bed 3b", "table c2")."""
+
 # family titles used as names: "dads mug", "nans cardigan" are Dad's and Nan's
 _TITLE_KINDS = frozenset(["parent", "grandparent"])
 
@@ -1553,8 +1624,13 @@ def _possessor(words: list[str]) -> str | None:
         return "$speaker"
     if words[0] in _THEIR and len(words) > 1:
         return "$them"
-    owner = next((w for w in words[:-1] if w.endswith("'s") and len(w) > 2), None)
-    return owner.removesuffix("'s") if owner is not None else None
+    k = next((k for k, w in enumerate(words[:-1]) if w.endswith("'s") and len(w) > 2), None)
+    if k is None:
+        return None
+    owner = words[k].removesuffix("'s")
+    if k > 0 and _DESIGNATOR.match(owner):
+        return f"{words[k - 1]} {owner}"  # "room 4's tray": the place it belongs to
+    return owner
 
 
 _NUMBERS = frozenset(

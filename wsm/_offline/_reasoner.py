@@ -43,6 +43,7 @@ from ._library import (
     ActionLibrary,
     ActionSpec,
     Applicability,
+    EffectSpec,
     EvidenceSpec,
     PreconditionSpec,
     RoleSpec,
@@ -62,6 +63,9 @@ from ._parse import (
 from ._resolve import Referent, resolve
 
 __all__ = ["OfflineReasoner"]
+
+_ZONE_ATTRIBUTES = ("zone", "work_zone", "mowing_zone", "cleaning_zone", "area")
+"""Where a device reports the area it works on (a robot mower's lawn, a vacuum's room)."""
 
 _CLOCK_WORDS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
 _CLOCK_HOURS = {w: i + 1 for i, w in enumerate((*_CLOCK_WORDS, "eleven", "twelve"))}
@@ -478,6 +482,8 @@ class OfflineReasoner(Reasoner):
                     ref = _among_attended(ref, attended, antecedents, w)
                 if ref.status == "unresolved" and singular:
                     ref = self._playing(ref, role_spec.categories, w)
+                if ref.status == "ambiguous" and taken:
+                    ref = _not_where_it_already_is(ref, taken, w)
             if (
                 ref.status == "virtual"
                 and role_spec.must_exist
@@ -1295,6 +1301,8 @@ class OfflineReasoner(Reasoner):
         if spec.in_room and bound:
             rooms = {r.object for r in w.relations(subject=bound, relation="located_in")}
             related |= {r.subject for r in w.relations(relation="located_in") if r.object in rooms}
+        if spec.in_zone and bound:
+            related |= self._work_area(bound, spec.in_zone, w)
         flt = EntityFilter.model_validate(spec.filter)
         view = KnowledgeView(w, self.knowledge)
         ids = [
@@ -1307,6 +1315,33 @@ class OfflineReasoner(Reasoner):
             f.refs[spec.bind] = Referent(entity.label if entity else ids[0], ids, status="found")
         if len(ids) == 1:
             f.bindings[spec.bind] = ids[0]
+
+    def _work_area(self, bound: str, kinds: tuple[str, ...], w: WorldState) -> set[str]:
+        """ "start the mower" with a child on the lawn: the places of these kinds at or within
+        where ``bound`` stands (or the one its ``zone`` names), and whatever is in them."""
+        places = {r.object for r in w.relations(subject=bound, relation="located_in")}
+        within = {r.subject: r.object for r in w.relations(relation="located_in")}
+
+        def inside(x: str, top: set[str]) -> bool:
+            for _ in range(4):
+                if x in top:
+                    return True
+                if (x := within.get(x, "")) == "":
+                    return False
+            return False
+
+        def of_kind(x: str) -> bool:
+            e = w.entity(x)
+            if e is None:
+                return False
+            words = {e.category, *e.name.lower().split(), *(a.lower() for a in e.aliases)}
+            return any(k in words or self.knowledge.is_a(e.category, k) for k in kinds)
+
+        zones = {z for key in _ZONE_ATTRIBUTES if isinstance(z := w.value(bound, key), str)}
+        zones = {z for z in zones if w.entity(z) is not None} or {
+            x for x in {*within, *places} if inside(x, places) and of_kind(x)
+        }
+        return {x for x in within if x != bound and inside(x, zones)} | zones
 
     def _substitutes(
         self, pre: PreconditionSpec, f: _Frame, w: WorldState, bindings: dict[str, Any]
@@ -1342,25 +1377,15 @@ class OfflineReasoner(Reasoner):
         return tuple(out)
 
     def _effects(self, f: _Frame) -> list[Effect]:
-        out = []
+        out: list[Effect] = []
         bindings: dict[str, Any] = {**f.params, **f.bindings, "robot": "robot"}
         for effect in f.spec.effects:
-            entity = (
-                bindings.get(effect.entity.lstrip("$"))
-                if effect.entity.startswith("$")
-                else effect.entity
-            )
-            if entity is None:
-                continue
-            value = effect.value
-            if value == "$value" and "value" not in bindings and "direction" in bindings:
-                value = bindings["direction"]  # "turn it up": higher, whatever the number
-            if isinstance(value, str) and value.startswith("$"):
-                value = bindings.get(value[1:], value)
-            attribute = effect.attribute
-            if attribute.startswith("$"):
-                attribute = str(bindings.get(attribute[1:], attribute))
-            out.append(Effect(entity=entity, attribute=attribute, value=value))
+            role = effect.entity[1:] if effect.entity.startswith("$") else None
+            entity = bindings.get(role) if role else effect.entity
+            ref = f.refs.get(role) if role and entity is None else None
+            # "turn all the lights off": each of several fillers is changed
+            fillers = [entity] if entity is not None else list(ref.ids) if ref else []
+            out.extend(_effect(effect, str(e), bindings) for e in fillers)
         return out
 
     def _conflict(
@@ -1780,6 +1805,25 @@ class OfflineReasoner(Reasoner):
         )
 
 
+def _not_where_it_already_is(ref: Referent, taken: tuple[str, ...], w: WorldState) -> Referent:
+    """ "Put the vest in the wash", the vest in the laundry basket beside the washing machine:
+    the place is not the one the other filler already is in, where that leaves just one."""
+    holding = {
+        x.object
+        for i in taken
+        for x in w.relations(subject=i)
+        if x.relation in ("located_in", "in", "inside", "on")
+    }
+    left = [i for i in ref.ids if i not in holding]
+    if len(left) == 1 and len(left) < len(ref.ids):
+        flt = ref.filter
+        if flt is not None:
+            dropped = tuple(i for i in ref.ids if i in holding)
+            flt = flt.model_copy(update={"exclude": (*flt.exclude, *dropped)})
+        return replace(ref, ids=left, status="found", filter=flt)
+    return ref
+
+
 def _names(entity: Entity | None, *words: str) -> bool:
     """Whether the words name this very entity (its id, name or an alias)."""
     if entity is None:
@@ -1921,3 +1965,16 @@ def _uncertainty(context: InteractionContext) -> float:
         if cue.speaker == context.speaker and cue.cue in _CUE_UNCERTAINTY:
             keep *= 1.0 - _CUE_UNCERTAINTY[cue.cue] * cue.confidence
     return 1.0 - keep
+
+
+def _effect(effect: EffectSpec, entity: str, bindings: dict[str, Any]) -> Effect:
+    """One effect of a command on one filler, its ``$`` placeholders filled in."""
+    value = effect.value
+    if value == "$value" and "value" not in bindings and "direction" in bindings:
+        value = bindings["direction"]  # "turn it up": higher, whatever the number
+    if isinstance(value, str) and value.startswith("$"):
+        value = bindings.get(value[1:], value)
+    attribute = effect.attribute
+    if attribute.startswith("$"):
+        attribute = str(bindings.get(attribute[1:], attribute))
+    return Effect(entity=entity, attribute=attribute, value=value)

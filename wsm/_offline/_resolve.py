@@ -166,6 +166,10 @@ def resolve(
     view = KnowledgeView(world, knowledge)
     if np.pronoun == "one" and not np.other and np.near is not None:
         return _one_near(np, world, knowledge, speaker, antecedents, excluded)
+    if "one" in (np.pronoun, np.head) and np.adjectives and not np.other and np.near is None:
+        described = _described_one(np, world, antecedents, excluded)
+        if described is not None:
+            return described
     if np.pronoun is not None and not np.other:
         return _pronoun(np, world, _preferred(antecedents, world, knowledge, prefer))
     if np.other and np.pronoun == "one":
@@ -447,6 +451,20 @@ def resolve(
             )
             candidates = inside
     owner = _possessor(np, world, speaker, antecedents, excluded) if np.possessor else None
+    whose_room = _named_place(np.possessor, world) if owner is None and candidates else None
+    if whose_room is not None:
+        # "room 4's tray", "table 2's order": what is in that place (or labelled with it)
+        place_word = (np.possessor or "").lower()
+        inside = [
+            e
+            for e in candidates
+            if _within(e.id, whose_room, world)
+            or place_word in str(world.value(e.id, "label")).lower()
+        ]
+        flt = flt.model_copy(
+            update={"exclude": (*flt.exclude, *(e.id for e in candidates if e not in inside))}
+        )
+        candidates = inside
     if owner is not None and candidates:
         # "my glasses", "Dad's mug": what is recorded as theirs, else what is nobody else's
         owned = _owned(candidates, owner, world, view)
@@ -549,6 +567,35 @@ def _possessor(
         return named[0] if named else None
     word = (np.possessor or "").lower()
     found = [e.id for e in people if word in _person_names(e, world)]
+    if not found and word in _KIN_POSSESSORS:
+        # "dad's room" with nobody recorded as the speaker's dad: the one other person here,
+        # else the one resident
+        others = [e for e in people if e.kind == "person" and e.id != speaker]
+        if len(others) > 1:
+            others = [e for e in others if world.value(e.id, "role") == "resident"]
+        found = [e.id for e in others]
+    return found[0] if len(found) == 1 else None
+
+
+_KIN_POSSESSORS = frozenset(
+    [
+        *("mum", "mom", "mam", "mummy", "mother", "dad", "daddy", "father", "nan", "nana"),
+        *("nanna", "gran", "granny", "grandma", "grandad", "grandpa", "grandmother"),
+        *("grandfather", "husband", "wife", "auntie", "aunt", "uncle"),
+    ]
+)
+
+
+def _named_place(word: str | None, world: WorldState) -> str | None:
+    """The one place called ``word`` ("room 4"), for a possessive that names no person."""
+    if not word or word.startswith("$"):
+        return None
+    said = word.lower()
+    found = [
+        e.id
+        for e in world.entities()
+        if e.kind not in _ANIMATE and said in (e.id.lower().replace("_", " "), e.name.lower())
+    ]
     return found[0] if len(found) == 1 else None
 
 
@@ -582,6 +629,17 @@ def _owned(
 
     owners = {e.id: whose(e) for e in candidates}
     mine = [e for e in candidates if owners[e.id] == owner]
+    if not mine and person is not None:
+        # "her room", "dad's room" with no owner on record: the bedroom they are in
+        theirs = [
+            e
+            for e in candidates
+            if owners[e.id] is None
+            and view.knowledge.is_a(view.knowledge.canonical(e.category) or e.category, "bedroom")
+            and _within(owner, e.id, world)
+        ]
+        if len(theirs) == 1:
+            return theirs
     return mine or [e for e in candidates if owners[e.id] is None]
 
 
@@ -900,6 +958,46 @@ def _named_with_place(
 _THIRD_PERSON = frozenset({"him", "her", "he", "she"})
 _ANIMATE = frozenset({"person", "animal"})
 _THING_PRONOUNS = frozenset({"it", "them", "these", "those"})
+
+
+_LOOKS = ("colour", "color", "size", "pattern", "material", "finish", "shade")
+
+
+def _described_one(
+    np: NounPhrase, world: WorldState, antecedents: list[str], excluded: tuple[str, ...]
+) -> Referent | None:
+    """ "The blue one", "the big one", with nothing named before: the thing its colour, size or
+    name describes so (several: which one is asked; none: None)."""
+    said = set(np.adjectives)
+    found = []
+    for e in world.entities():
+        if e.kind not in ("object", "device") or e.id in excluded:
+            continue
+        words = {*e.name.lower().split(), *e.id.lower().split("_")}
+        for key in _LOOKS:
+            value = world.value(e.id, key)
+            if isinstance(value, str):
+                words.update(value.lower().split())
+        if said <= words:
+            found.append(e.id)
+    if antecedents and antecedents[0] in found:
+        return Referent(np.text, [antecedents[0]], status="found")
+    # with nothing named before, "one" picks from a collection in view: the things gathered in
+    # one basket, box or drawer (not a room), of which this is the one so described
+    within = {r.subject: r.object for r in world.relations(relation="located_in")}
+    grouped = [
+        i
+        for i in found
+        if (holder := world.entity(within.get(i, ""))) is not None
+        and holder.kind != "room"
+        and sum(1 for x, h in within.items() if h == holder.id and x != i) > 0
+    ]
+    found = grouped
+    if not found:
+        return None
+    status = "found" if len(found) == 1 else "ambiguous"
+    flt = EntityFilter(names=tuple(sorted(found)), exclude=excluded)
+    return Referent(np.text, sorted(found), status=status, filter=flt)
 
 
 def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Referent:
