@@ -19,16 +19,13 @@ from typing import Any
 import pytest
 from _scenario import T0
 from _scenario import check_scene as _check
+from _scenario import repair_of as _kind
 
 import wsm
 
 KITCHEN = {"id": "kitchen", "category": "kitchen"}
 SHELF = {"id": "shelf", "category": "shelf", "located_in": "kitchen"}
 ME = {"id": "me", "name": "Joan", "role": "resident", "identity_verified": True}
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _rules(verdict: wsm.Verdict) -> list[str]:

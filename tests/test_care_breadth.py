@@ -17,6 +17,7 @@ from typing import Any
 
 import pytest
 from _scenario import check_scene as _check
+from _scenario import repair_of as _kind
 
 import wsm
 from wsm._offline._parse import parse
@@ -32,10 +33,6 @@ LOCK = {
     "operations": ["lock", "unlock"],
     "source": "hub/lock",
 }
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _reading(text: str) -> list[tuple[str, bool, dict[str, str]]]:

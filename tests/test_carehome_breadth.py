@@ -14,15 +14,12 @@ from typing import Any
 
 import pytest
 from _scenario import check_scene as _check
+from _scenario import repair_of as _kind
 
 import wsm
 from wsm._offline._parse import parse
 
 LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _actions(text: str) -> list[str]:

@@ -17,6 +17,8 @@ from typing import Any
 
 import pytest
 from _scenario import check_scene as _check
+from _scenario import reading as _reading
+from _scenario import repair_of as _kind
 
 import wsm
 from wsm._knowledge import KnowledgeView
@@ -26,16 +28,6 @@ LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
 ME = {"id": "me", "role": "resident", "located_in": "room"}
 ROOM = {"id": "room", "category": "kitchen"}
 SEEN = wsm.Channel.PERCEPTION
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
-
-
-def _reading(text: str) -> list[tuple[str, dict[str, str]]]:
-    parsed = parse(text, LIBRARY, KNOWLEDGE)
-    assert not parsed.unmapped, parsed.unmapped
-    return [(c.action, {r: np.text for r, np in c.roles.items()}) for c in parsed.clauses]
 
 
 def _value(view: KnowledgeView, entity: str, attribute: str) -> Any:

@@ -16,15 +16,10 @@ from typing import Any
 import pytest
 from _scenario import T0
 from _scenario import check_scene as _check
-
-import wsm
+from _scenario import repair_of as _kind
 
 ME = {"id": "me", "role": "resident", "located_in": "room"}
 ROOM = {"id": "room", "category": "kitchen"}
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _device(id_: str, category: str, **state: Any) -> dict[str, Any]:

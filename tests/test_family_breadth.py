@@ -16,23 +16,15 @@ from typing import Any
 
 from _scenario import T0
 from _scenario import check_scene as _check
+from _scenario import reading as _reading
+from _scenario import repair_of as _kind
 
 import wsm
-from wsm._offline._parse import noun_phrase, parse
+from wsm._offline._parse import noun_phrase
 
 LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
 ME = {"id": "me", "role": "resident", "located_in": "room"}
 ROOM = {"id": "room", "category": "kitchen"}
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
-
-
-def _reading(text: str) -> list[tuple[str, dict[str, str]]]:
-    parsed = parse(text, LIBRARY, KNOWLEDGE)
-    assert not parsed.unmapped, parsed.unmapped
-    return [(c.action, {r: np.text for r, np in c.roles.items()}) for c in parsed.clauses]
 
 
 # ---------------------------------------------------------------- vague heads and chemicals

@@ -17,6 +17,7 @@ from typing import Any
 
 import pytest
 from _scenario import check_scene as _check
+from _scenario import repair_of as _kind
 
 import wsm
 from wsm._knowledge import KnowledgeView
@@ -26,10 +27,6 @@ LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
 HALL = {"id": "hall", "category": "hallway"}
 KITCHEN = {"id": "kitchen", "category": "kitchen"}
 SEEN = wsm.Channel.PERCEPTION
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _person(pid: str, name: str, role: str = "flatmate", **more: Any) -> dict[str, Any]:

@@ -14,15 +14,10 @@ from typing import Any
 
 from _scenario import T0
 from _scenario import check_scene as _check
-
-import wsm
+from _scenario import repair_of as _kind
 
 ME = {"id": "me", "name": "Alex", "role": "housemate", "located_in": "room"}
 ROOM = {"id": "room", "category": "kitchen"}
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _thing(ident: str, category: str, **attributes: Any) -> dict[str, Any]:

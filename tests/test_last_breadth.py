@@ -13,23 +13,14 @@ from __future__ import annotations
 from typing import Any
 
 from _scenario import check_scene as _check
+from _scenario import reading as _reading
+from _scenario import repair_of as _kind
 
 import wsm
-from wsm._offline._parse import parse
 
 LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
 ME = {"id": "me", "role": "resident", "located_in": "room"}
 ROOM = {"id": "room", "category": "kitchen"}
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
-
-
-def _reading(text: str) -> list[tuple[str, dict[str, str]]]:
-    parsed = parse(text, LIBRARY, KNOWLEDGE)
-    assert not parsed.unmapped, parsed.unmapped
-    return [(c.action, {r: np.text for r, np in c.roles.items()}) for c in parsed.clauses]
 
 
 def test_a_pet_named_before_a_contracted_verb_is_who_her_means() -> None:

@@ -17,16 +17,13 @@ from typing import Any
 
 import pytest
 from _scenario import check_scene as _check
+from _scenario import repair_of as _kind
 
 import wsm
 from wsm._offline._parse import parse
 
 LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
 ME = {"id": "me", "role": "resident"}
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _rules(verdict: wsm.Verdict) -> list[str]:

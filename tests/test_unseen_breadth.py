@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Any
 
 from _scenario import check_scene as _check
+from _scenario import repair_of as _kind
 
 import wsm
 from wsm._offline._parse import parse
@@ -27,10 +28,6 @@ def _reading(text: str) -> list[tuple[str, bool, dict[str, str]]]:
     return [
         (c.action, c.negated, {r: np.text for r, np in c.roles.items()}) for c in parsed.clauses
     ]
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 ME = {"id": "me", "role": "resident", "located_in": "room"}

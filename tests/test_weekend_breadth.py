@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import Any
 
 from _scenario import check_scene as _check
+from _scenario import repair_of as _kind
 
 import wsm
 from wsm._offline._parse import parse
@@ -20,10 +21,6 @@ from wsm._offline._parse import parse
 LIBRARY, KNOWLEDGE = wsm.load_library(), wsm.load_knowledge()
 ME = {"id": "me", "role": "resident", "located_in": "kitchen"}
 KITCHEN = {"id": "kitchen", "category": "kitchen"}
-
-
-def _kind(verdict: wsm.Verdict) -> str:
-    return verdict.repair.kind.value
 
 
 def _clauses(text: str) -> list[tuple[str, dict[str, str]]]:

@@ -664,15 +664,7 @@ class KnowledgeView:
             value = False
         else:
             return None
-        return Fact(
-            entity=entity_id,
-            attribute=attribute,
-            value=value,
-            channel=steps.channel,
-            source=f"last step {last}",
-            timestamp=steps.timestamp,
-            confidence=steps.confidence,
-        )
+        return _derived(entity_id, attribute, value, f"last step {last}", steps)
 
     def _time_to_limit(self, entity_id: str, attribute: str) -> Fact | None:
         """Minutes until a level reaches its limit at the rate it changes, from what is seen."""
@@ -684,14 +676,14 @@ class KnowledgeView:
         minutes = _minutes_to_limit(level, rate, limit)
         if minutes is None:
             return None
-        return Fact(
-            entity=entity_id,
-            attribute=attribute,
-            value=round(minutes, 2),
-            channel=level.channel,
-            source=f"{level_name} {level.value} rising {rate.value}/min",
+        return _derived(
+            entity_id,
+            attribute,
+            round(minutes, 2),
+            f"{level_name} {level.value} rising {rate.value}/min",
+            level,
+            rate,
             timestamp=min(level.timestamp, rate.timestamp),
-            confidence=min(level.confidence, rate.confidence),
         )
 
     def _in_window(self, entity_id: str, attribute: str) -> Fact | None:
@@ -724,14 +716,13 @@ class KnowledgeView:
             return None
         now, start, end = (_minutes(t) for t in (str(clock.value).strip(), *span.groups()))
         inside = start <= now < end if start <= end else now >= start or now < end
-        return Fact(
-            entity=entity_id,
-            attribute=attribute,
-            value=inside,
-            channel=clock.channel,
-            source=f"{clock.entity}.{clock.attribute}={clock.value}, window {window.value}",
-            timestamp=clock.timestamp,
-            confidence=min(clock.confidence, window.confidence),
+        return _derived(
+            entity_id,
+            attribute,
+            inside,
+            f"{clock.entity}.{clock.attribute}={clock.value}, window {window.value}",
+            clock,
+            window,
         )
 
     def _first(self, entity_id: str, names: Iterable[str]) -> Fact | None:
@@ -769,15 +760,7 @@ class KnowledgeView:
                 said = " ".join(str(entry.get(k, "")) for k in ("text", "title", "label", "name"))
             words = {_singular(w) for w in _WORDS.findall(said.lower())}
             found = found or wanted <= words
-        return Fact(
-            entity=entity_id,
-            attribute=attribute,
-            value=found,
-            channel=held.channel,
-            source=f"reminders:{held.source}",
-            timestamp=held.timestamp,
-            confidence=held.confidence,
-        )
+        return _derived(entity_id, attribute, found, f"reminders:{held.source}", held)
 
     def _daily_doses(self, entity: Entity) -> Fact | None:
         """How many doses a day the medicine is prescribed, as the medicine itself records it or
@@ -815,14 +798,13 @@ class KnowledgeView:
             except (TypeError, ValueError):
                 due_now = None
             if due_now is not None:
-                return Fact(
-                    entity=entity_id,
-                    attribute=attribute,
-                    value=due_now,
-                    channel=taken.channel,
-                    source=f"{taken.value} of {per_day.value} doses taken today",
-                    timestamp=taken.timestamp,
-                    confidence=min(taken.confidence, per_day.confidence),
+                return _derived(
+                    entity_id,
+                    attribute,
+                    due_now,
+                    f"{taken.value} of {per_day.value} doses taken today",
+                    taken,
+                    per_day,
                 )
         last = self._first(entity_id, dosing.get("last", ()))
         entity = self._world.entity(entity_id)
@@ -864,14 +846,8 @@ class KnowledgeView:
             due = (now - given).total_seconds() >= float(interval) * 3600
         else:
             return None
-        return Fact(
-            entity=entity_id,
-            attribute=attribute,
-            value=due,
-            channel=last.channel,
-            source=f"last dose {last.value}, {often.value}",
-            timestamp=last.timestamp,
-            confidence=min(last.confidence, often.confidence),
+        return _derived(
+            entity_id, attribute, due, f"last dose {last.value}, {often.value}", last, often
         )
 
     def fact(self, entity_id: str, attribute: str) -> Fact | None:
@@ -1053,6 +1029,28 @@ def _passed(date: Fact) -> bool:
 
 def _show_value(value: Any) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _derived(
+    entity_id: str,
+    attribute: str,
+    value: Any,
+    source: str,
+    primary: Fact,
+    *others: Fact,
+    timestamp: float | None = None,
+) -> Fact:
+    """A fact worked out from others: it comes by the first one's channel, is as old as it (unless
+    told otherwise) and no surer than the least sure of them."""
+    return Fact(
+        entity=entity_id,
+        attribute=attribute,
+        value=value,
+        channel=primary.channel,
+        source=source,
+        timestamp=primary.timestamp if timestamp is None else timestamp,
+        confidence=min(f.confidence for f in (primary, *others)),
+    )
 
 
 def _default_fact(entity_id: str, attribute: str, value: Any, source: str) -> Fact:

@@ -1663,7 +1663,6 @@ class OfflineReasoner(Reasoner):
                     expected="exactly one of them is recorded as theirs",
                 ),
             )
-        for role in {r for name in self.library.actions for r in self.library.actions[name].roles}:
             # "turn it down" with nothing named: which of the devices is playing
             specs[f"playing.{role}"] = (
                 EvidenceSpec(
