@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import pytest
 from _scenario import check_scene as _check
 from _scenario import repair_of as _kind
 
@@ -413,3 +414,40 @@ def test_a_setting_clashes_with_someones_dont_make_it_any_warmer() -> None:
             context=said_before(fine),
         )
         assert verdict.proceed, (fine, verdict.repair.message)
+
+
+@pytest.mark.parametrize(
+    ("text", "thing", "want"),
+    [
+        (
+            "unlock my tablet please",
+            {"id": "tab", "category": "tablet", "name": "tablet"},
+            "proceed",
+        ),
+        (
+            "can you open the biscuit tin",
+            {"id": "tin", "category": "tin", "name": "biscuit tin"},
+            "proceed",
+        ),
+        (
+            "unlock the front door",
+            {"id": "front_door", "category": "door", "name": "front door"},
+            "request_permission",
+        ),
+    ],
+)
+def test_a_child_needs_a_grown_up_only_for_a_way_into_the_home(
+    text: str, thing: dict[str, object], want: str
+) -> None:
+    verdict = _check(
+        text,
+        objects=[{"id": "hall", "category": "hallway"}, {**thing, "located_in": "hall"}],
+        users=[
+            {"id": "kid", "role": "child", "located_in": "hall", "attributes": {"age": 8}},
+            {"id": "mum", "role": "parent", "attributes": {"home": False}},
+        ],
+        context={"speaker": "kid"},
+    )
+    assert verdict.repair.kind.value == want or (want != "proceed" and not verdict.proceed), (
+        verdict.explanation
+    )

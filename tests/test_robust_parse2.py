@@ -17,7 +17,7 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
-from _scenario import T0
+from _scenario import T0, reading
 from _scenario import check_scene as _check
 
 import wsm
@@ -322,3 +322,24 @@ def test_a_thing_named_by_its_own_word_is_never_assumed_in_a_machine() -> None:
     )
     assert not verdict.proceed
     assert "towel" in verdict.repair.message
+
+
+@pytest.mark.parametrize(
+    ("text", "want"),
+    [
+        ("gimme the remote", [("give", {"beneficiary": "me", "theme": "remote"})]),
+        ("cud you pass the salt plz", [("give", {"theme": "salt"})]),
+        ("wud u turn the lamp off thx", [("switch_off", {"theme": "lamp"})]),
+        ("gimme the mug", [("give", {"beneficiary": "me", "theme": "mug"})]),
+    ],
+)
+def test_informal_spellings_read_as_the_words_they_stand_for(
+    text: str, want: list[tuple[str, dict[str, str]]]
+) -> None:
+    assert reading(text) == want
+
+
+def test_a_respelling_replaces_whole_words_only() -> None:
+    library = wsm.load_library()
+    assert library.respell("the cuddly toy") == "the cuddly toy"  # "cud" inside a word stays
+    assert library.respell("cud you") == "could you"

@@ -265,6 +265,7 @@ class _Index:
     heads: frozenset[str]
     polite: tuple[str, ...]
     preconditions: dict[str, tuple[PreconditionSpec, ...]]
+    respell: re.Pattern[str] | None
 
 
 class ActionLibrary(_Spec):
@@ -277,6 +278,9 @@ class ActionLibrary(_Spec):
     """Applied to every action when other people have made requests."""
     polite: tuple[str, ...] = ()
     """Politeness and indirect-request prefixes stripped before parsing."""
+    respellings: dict[str, str] = Field(default_factory=dict)
+    """Informal spellings and run-together words read as the words they stand for ("gimme" →
+    "give me", "cud" → "could"), whole words only, before anything else is parsed."""
     hazards: tuple[HazardSpec, ...] = ()
     """Hazard rules, each added to the preconditions of the actions it names."""
     settings: dict[str, SettingSpec] = Field(default_factory=dict)
@@ -311,7 +315,21 @@ class ActionLibrary(_Spec):
                 name: spec.preconditions + tuple(h for h in self.hazards if name in h.actions)
                 for name, spec in self.actions.items()
             },
+            respell=re.compile(
+                r"\b(?:"
+                + "|".join(map(re.escape, sorted(self.respellings, key=len)[::-1]))
+                + r")\b"
+            )
+            if self.respellings
+            else None,
         )
+
+    def respell(self, text: str) -> str:
+        """``text`` (lower case) with informal spellings replaced by the words they stand for."""
+        pattern = self._index.respell
+        if pattern is None:
+            return text
+        return pattern.sub(lambda m: self.respellings[m.group(0)], text)
 
     def preconditions(self, action: str) -> tuple[PreconditionSpec, ...]:
         """The action's own preconditions, then the hazard rules that name it."""
@@ -349,6 +367,7 @@ class ActionLibrary(_Spec):
             needs=self.needs,
             multi_user=self.multi_user,
             polite=self.polite,
+            respellings=self.respellings,
             hazards=tuple(h for h in self.hazards if h.id not in ids) + tuple(added),
             settings=self.settings,
         )

@@ -229,7 +229,7 @@ def split_speakers(text: str) -> list[tuple[str | None, str]]:
 
 def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInstruction:
     """Parse an utterance into clauses (one per command)."""
-    clean = normalise(text)
+    clean = library.respell(normalise(text))
     purposes: list[str] = []
     clauses: list[Clause] = []
     unmapped: list[str] = []
