@@ -102,6 +102,14 @@ def _kind(value: Any) -> str:
     return "other"
 
 
+_EMPTINESS_WORDS = frozenset(("nothing", "none", "empty", "no", "nil", "n/a"))
+
+
+def _no_content(value: Any) -> bool:
+    """A string that says there is nothing ("nothing", "none", "empty")."""
+    return isinstance(value, str) and value.strip().lower() in _EMPTINESS_WORDS
+
+
 def _equal(actual: Any, expected: Any) -> TriState:
     """Equality that never guesses: values of different sorts are unknown, not unequal.
 
@@ -149,7 +157,8 @@ def _test(op: str, actual: Any, expected: Any) -> TriState:
         case "truthy" | "falsy":
             if _kind(actual) in ("nan", "other"):
                 return TriState.UNKNOWN
-            held = TriState.of(bool(actual))
+            # "contains": "nothing", "allergies": "none": a word for emptiness is no content
+            held = TriState.of(bool(actual) and not _no_content(actual))
             return held if op == "truthy" else held.negate()
         case "lt" | "le" | "gt" | "ge":
             a, e = _number(actual), _number(expected)

@@ -274,6 +274,11 @@ class Knowledge(BaseModel):
             words.setdefault(name, name)
             for synonym in spec.synonyms:
                 words.setdefault(synonym, name)
+        # A hyphenated compound is also written open ("wood-burning stove" / "wood burning
+        # stove", "walk-in shower"): register the spaced spelling too (exact entries win).
+        for word, name in list(words.items()):
+            if "-" in word:
+                words.setdefault(word.replace("-", " "), name)
         return _Lookups(words=words, max_words=max((len(w.split()) for w in words), default=1))
 
     @property

@@ -83,6 +83,9 @@ class Applicability(_Spec):
     speaker: bool | None = None
     """When set, applies only if the filler is (``True``) or is not (``False``) the speaker:
     someone asking for a photo of themselves has consented to it."""
+    found: bool | None = None
+    """When set, applies only if the filler is (``True``) or is not (``False``) a thing in the
+    scene, not just its kind (a door camera that is there to ask who is at the door)."""
     strict: bool = False
     """``attributes`` must be known (observed or a default) to match; by default an attribute
     nobody knows counts as a match, which suits the property a rule is about but not its
@@ -169,6 +172,9 @@ class PreconditionSpec(_Spec):
     """Role whose filler may be swapped for another entity for which the condition holds."""
     prerequisites: tuple[str, ...] = ()
     nearby: NearbySpec | None = None
+    optional_roles: tuple[str, ...] = ()
+    """Roles another rule's ``nearby`` may bind (a sensor beside the thing): read first where
+    bound; unbound, what the predicate reads of them is unknown and the rule still applies."""
 
     @cached_property
     def roles(self) -> frozenset[str]:

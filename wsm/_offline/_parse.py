@@ -245,7 +245,7 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
         purposes.extend(found)
         if not sentence or _only_filler(sentence, library):
             continue  # "… . when you get a sec": how or when the command before is to be done
-        parts = _clauses(sentence, library, knowledge)
+        parts = _clauses(_NICE_AND.sub(r"\1 ", sentence), library, knowledge)
         for k, part in enumerate(parts):
             clause = _clause(part, library, knowledge)
             if clause is None:
@@ -297,10 +297,40 @@ _RUN_ON = re.compile(
 # "can i have the salt", "where do i put it", "and i'll dry them": "i" after these carries on
 _JOINS_SUBJECT_WORDS = (
     "can could may might shall should would will do does did and or but than as let know "
-    "think hope guess wish"
+    "think hope guess wish check"
 )
 _JOINS_SUBJECT = frozenset(_JOINS_SUBJECT_WORDS.split())
 _REPORTING = re.compile(r"^(?:tell|say|text|message|ask|remind|let|write|shout|announce|call)\b")
+
+
+# "tell jamie his bath's ready", "let mum know the taxi's here": whom to tell, then what; the
+# message is said to them, a remark for the robot, not part of the person's name
+_TOLD = r"(?:the\s+|my\s+|your\s+|our\s+)?(?!me\b|us\b|you\b|them\b)[a-z]+"
+_TOLD_MESSAGE = re.compile(
+    r"\b(?:tell\s+(" + _TOLD + r")|let\s+(" + _TOLD + r")\s+know)\s+(?:that\s+)?"
+    r"(?=(?:his|her|their|your|my|our|the|he|she|they|he's|she's|they're|hes|shes|theyre"
+    r"|there's|theres|it's|its|we're)\s)"
+)
+
+
+# "the pie mum left in the fridge", "the soup you made": who left or made a thing, said after
+# it, is no part of its name (only before a place or a time, so "tell mum i left" is kept)
+_REDUCED_RELATIVE = re.compile(
+    r"(?<=[a-z])\s+(?:i|you|he|she|they|we|mum|mom|mam|dad|nan|nana|gran|granny|grandma|grandad"
+    r"|grandpa|someone|somebody)\s+(?:left|made|bought|brought|cooked|got|ordered|sent|saved"
+    r"|dropped off)(?=\s+(?:in|on|at|for|by|there|here|yesterday|earlier|last|this|today)\b|$)"
+)
+# "do the pie in the microwave", "can you do the chips in the air fryer": "do" with a cooking
+# appliance is to heat the food in it
+_DO_IN_APPLIANCE = re.compile(
+    r"\bdo(?=\s+(?:the|my|his|her|their|our|some|a|an|that|this|those|these)\s+"
+    r"(?:[\w'-]+\s+){1,5}?(?:in|on|under)\s+the\s+(?:microwave|oven|air fryer|airfryer|grill"
+    r"|hob|slow cooker|frying pan|toaster)\b)"
+)
+
+
+def _told(match: re.Match[str]) -> str:
+    return f"tell {match.group(1) or match.group(2)}. "
 
 
 def _sentences(text: str) -> list[str]:
@@ -308,6 +338,8 @@ def _sentences(text: str) -> list[str]:
     oven on to 220 im making cookies" is a command and a remark (not after a verb of saying:
     "tell mum im home" is one command)."""
     out: list[str] = []
+    text = _TOLD_MESSAGE.sub(_told, text)
+    text = _DO_IN_APPLIANCE.sub("heat", _REDUCED_RELATIVE.sub("", text))
     for sentence in _SENTENCE_SPLIT.split(text):
         pieces = [] if _REPORTING.match(sentence.strip(" .!?;,\"'")) else _RUN_ON.split(sentence)
         if not pieces:
@@ -382,13 +414,18 @@ _SUBORDINATORS = frozenset(
 )
 
 
+_FELT_WHERE = r"(?:\s+(?:in|out|up|down|over|back)\s+(?:here|there))?"
+
+
 def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
     found: list[str] = []
     for need in library.needs.values():
         for phrase in sorted(need.phrases, key=len, reverse=True):
             if re.search(rf"\b{re.escape(phrase)}\b", sentence):
                 found.append(need.purpose)
-                sentence = re.sub(rf"\s*\b{re.escape(phrase)}\b", "", sentence).strip(" ,")
+                # "it's freezing in here", "so cold up here": where the need is felt goes too
+                gone = rf"\s*\b{re.escape(phrase)}\b{_FELT_WHERE}"
+                sentence = re.sub(gone, "", sentence).strip(" ,")
                 break
     return sentence, found
 
@@ -430,6 +467,12 @@ _STATEMENT = re.compile(
     r"\s+(?:the|his|her|my|our|their)\s+\w+$"
     # "just checking in on her", "only asking": a remark about oneself, not a command
     r"|^(?:just|only)\s+\w+ing\b"
+    # "check he's eaten", "make sure she's taken them": a look at how someone is doing, no step
+    r"|^(?:check|double check|make sure|see)\s+(?:that\s+|if\s+|whether\s+)?(?:he|she|they"
+    r"|he's|she's|they're|hes|shes|theyre)\s+\w"
+    # "just started my shift", "only just got in": a report on oneself, its "I" dropped
+    r"|^(?:(?:i've|ive|i have|i)\s+)?(?:only\s+)?just\s+(?:started|finished|got|arrived"
+    r"|clocked|come|woken|landed|walked|popped|sat|logged|signed)\b"
     # "chips going in in a min", "guests coming over at six": a subject and a progressive
     r"|^(?:the |my |our |some )?\w+(?: \w+)?\s+(?:going|coming)\s+(?:in|on|out|over|round|up)\b"
     # "the pizza guy's coming", "baby's asleep", "Jayden's here": where someone is, or is off to
@@ -560,7 +603,17 @@ _DROPPED_SUBJECT = re.compile(
     r"(?:hear|see|sleep|read)|dying for|gasping for|desperate for)\b"
 )
 # "…, hot setting", "…, on high", "…, full blast", "…, quick wash": how to run it, said after
+_HOW_IT_COMES = (
+    r"(?:loud|quiet|soft|warm|toasty|hot|cool|cold|bright|dim|low|high|crispy|strong|weak"
+    r"|gentle)"
+)
+# "nice and loud": one remark, not two clauses joined by "and"
+_NICE_AND = re.compile(r"\b(nice|good|lovely) and (?=" + _HOW_IT_COMES + r"$)")
 _SETTING_REMARK = re.compile(
+    # "…, nice and loud", "…, good and hot", "…, really quiet": how it should come out
+    r"^(?:(?:nice|good|lovely)\s+(?:and\s+)?|really\s+|very\s+|super\s+|extra\s+)"
+    + _HOW_IT_COMES
+    + r"$|"
     r"^(?:on\s+)?(?:the\s+|a\s+)?(?:(?:full|max|maximum|min|minimum)\s+(?:blast|power|whack)"
     r"|(?:high|low|medium|max|full|hot|warm|cool|cold|gentle|quick|eco|delicate|normal|fast"
     r"|slow|half|top)(?:\s+(?:setting|mode|cycle|programme|program|speed|heat|power|wash"
@@ -995,6 +1048,8 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         if match is None:
             continue
         rest, particle_at_end = match
+        if len(phrase) == 1 and len(rest) > 1 and rest[0] == "up" and rest[1] in _DETERMINERS:
+            rest = rest[1:]  # "vacuum up the crumbs", "wipe up the juice": a completive "up"
         spec = library.actions[action]
         rest, purpose = _purpose(rest, spec, library)
         roles = _roles(rest, spec, knowledge)
@@ -1389,7 +1444,13 @@ _WITH_GROUP = re.compile(
 
 
 # "pop the blanket in the cot with her": company named by a pronoun is not part of the place
-_ALONG_WITH = re.compile(r"\s+(?:in\s+)?with\s+(?:her|him|them|me|us)$")
+# or by a family word ("in the hot tub with grandad", "in the pool with his dad")
+_ALONG_WITH = re.compile(
+    r"\s+(?:in\s+)?(?:together\s+)?with\s+(?:her|him|them|me|us|(?:(?:my|his|her|your|our|their"
+    r"|the)\s+)?(?:mum|mom|mummy|mommy|dad|daddy|grandad|granddad|grandpa|grampa|gramps|grandma"
+    r"|granny|gran|nan|nana|nanna|nanny|auntie|aunty|aunt|uncle|brother|sister|sis|cousin"
+    r"|parents|grandparents|kids|children|twins|baby|babysitter|sitter|carer|nurse))$"
+)
 
 
 _PRONOUN_PARTICLE = re.compile(

@@ -87,6 +87,8 @@ _OBJECTION = re.compile(
     r"|i'm still (?:watching|playing|using|reading)\b)"
 )
 _STANDING_ACTIONS = frozenset({"keep_value"})
+_WHOLE_HOME = frozenset({"house", "home", "flat", "apartment", "place", "whole house"})
+"""Words for the whole home ("keep the house quiet"): a wish about every room."""
 """Requests that hold as standing wishes ("keep the lounge at 19"), not one-off commands."""
 # "please nobody touch the TV till it's done", "leave my laptop alone": a standing wish that a
 # thing be left as it is, against whatever another command would change about it
@@ -495,12 +497,14 @@ class OfflineReasoner(Reasoner):
             elif (
                 ref.status == "missing"
                 and not role_spec.must_exist
-                and "media" in role_spec.categories
+                and ("media" in role_spec.categories or "document" in role_spec.categories)
                 and np is not None
                 and np.category is None
             ):
-                # "put paw patrol on": a title is something to play, not a thing in the room
-                ref = Referent(np.text, [], category="media", status="virtual")
+                # "put paw patrol on": a title is something to play, not a thing in the room;
+                # "print the seating plan": a file is something to print
+                kind = "media" if "media" in role_spec.categories else "document"
+                ref = Referent(np.text, [], category=kind, status="virtual")
             if (
                 "device" in role_spec.categories
                 and len(ref.ids) == 1
@@ -671,10 +675,15 @@ class OfflineReasoner(Reasoner):
             if len(found) == 1:
                 return Referent(found[0].label, [found[0].id], category, status="found")
             return Referent(category, [], category=category, status="virtual")
+        if default.startswith("$near:"):  # "charge the tablet": the charger beside it
+            return self._nearest(default.removeprefix("$near:"), frame, w)
         if default == "$robot":
             return Referent("robot", ["robot"], status="robot")
-        if default == "$policies":  # the house rules, each checked on its own
+        if default in ("$policies", "$policies_or_none"):  # the house rules, each on its own
             ids = sorted(p.id for p in w.policies())
+            if not ids and default == "$policies_or_none":
+                # a rule that only relaxes with house rules still holds without any
+                return Referent("house rules", [], category="policy", status="virtual")
             return Referent("house rules", ids, status="found", plural=True) if ids else None
         if default.startswith("$owner:"):  # "Tom's room": Tom
             return self._owner(default.removeprefix("$owner:"), frame, w)
@@ -708,6 +717,38 @@ class OfflineReasoner(Reasoner):
                 return Referent(first.id, [first.id], status="found")
             return Referent("outside", [], category="outdoors", status="virtual")
         return None
+
+    def _nearest(self, category: str, frame: _Frame, w: WorldState) -> Referent | None:
+        """The one thing of ``category`` the command would use on its theme: the only one, else
+        the only one on the same surface or in the same room as the theme; if unclear, the kind
+        (a rule about it then finds no facts on record)."""
+        flt = EntityFilter(categories=(category,))
+        view = KnowledgeView(w, self.knowledge)
+        found = [e.id for e in matching_entities(flt, view, self.knowledge)]
+        theme = frame.bindings.get("theme")
+        if len(found) > 1 and isinstance(theme, str):
+            room = self._room_of(theme, w)
+            spots: list[set[str]] = [
+                {r.object for r in w.relations(subject=theme, relation="located_in")},
+                {room} if room is not None else set(),
+            ]
+            for spot in spots:
+                beside = [
+                    f
+                    for f in found
+                    if spot
+                    and (
+                        {r.object for r in w.relations(subject=f, relation="located_in")} & spot
+                        or self._room_of(f, w) in spot
+                    )
+                ]
+                if beside:
+                    found = beside
+                    break
+        if len(found) != 1:
+            return Referent(category, [], category=category, status="virtual")
+        entity = w.entity(found[0])
+        return Referent(entity.label if entity else found[0], found, category, status="found")
 
     def _owner(self, role: str, frame: _Frame, w: WorldState) -> Referent | None:
         """Whose the role's filler is: the person a possessive names ("Tom's room"), else one
@@ -1165,6 +1206,8 @@ class OfflineReasoner(Reasoner):
         ref = f.refs.get(role) if role else None
         if ref is None:
             return app.negate
+        if app.found is not None and (ref.status == "found" and bool(ref.ids)) != app.found:
+            return app.negate
         view = KnowledgeView(w, self.knowledge)
         noun_mode = bool(app.attributes.get("$noun"))
         attributes = {k: v for k, v in app.attributes.items() if k != "$noun"}
@@ -1219,7 +1262,7 @@ class OfflineReasoner(Reasoner):
             self._with_nearby(pre, f, w)
             if pre.nearby.bind not in f.refs:
                 return []  # nothing of that kind next to it: the rule does not apply
-        roles = pre.roles
+        roles = pre.roles - set(pre.optional_roles)
         plural = {r for r, ref in f.refs.items() if len(ref.ids) > 1}
         if not roles <= set(f.bindings) | set(f.params) | plural | {"robot"}:
             return []
@@ -1540,12 +1583,30 @@ class OfflineReasoner(Reasoner):
         """ "Can we keep the noise down a minute?" with nothing named: quiet asked for wherever
         the one asking is, so it is about whatever this command would make louder there."""
         quiet = [e for e in other.spec.effects if e.attribute == "volume" and e.entity == "$theme"]
-        if not quiet or "theme" in other.bindings:
+        if not quiet:
             return []
         where = {r.object for r in w.relations(subject=other.speaker, relation="located_in")}
+        np = other.clause.roles.get("theme")
+        if "theme" in other.bindings:
+            named = w.entity(other.bindings["theme"])
+            if named is None or self.knowledge.kind_of(named.category) != "room":
+                return []
+            where = {named.id}  # "keep the hallway quiet": quiet asked for there
+        elif np is not None and np.category is None and np.head in _WHOLE_HOME:
+            where = set()  # "keep the house quiet": quiet asked for everywhere
         view = KnowledgeView(w, self.knowledge)
         out = []
         for f in frames:
+            # "vacuum the hall": the machine the command runs is what makes the noise
+            tools = [
+                t
+                for r, t in f.bindings.items()
+                if r == "instrument"
+                and (d := w.entity(t)) is not None
+                and d.kind == "device"
+                and (found := view.fact(t, "loud")) is not None
+                and found.value is True
+            ]
             for mine in self._effects(f):
                 entity = w.entity(mine.entity)
                 if entity is None or mine.negated or mine.value in (False, "off", "lower"):
@@ -1556,7 +1617,34 @@ class OfflineReasoner(Reasoner):
                 rooms = {r.object for r in w.relations(subject=entity.id, relation="located_in")}
                 if loud and (not where or rooms & where):
                     out.append(Effect(entity=entity.id, attribute=mine.attribute, value="lower"))
+                elif not loud and tools:
+                    for t in tools:
+                        rooms = {r.object for r in w.relations(subject=t, relation="located_in")}
+                        if not where or rooms & where or self._opens_onto(rooms, where, w):
+                            out.append(mine.model_copy(update={"negated": True}))
+                            break
         return out
+
+    def _opens_onto(self, rooms: set[str], where: set[str], w: WorldState) -> bool:
+        """Whether an open door in one of ``rooms`` leads into one of ``where`` (the study's
+        door open onto the hallway): noise there carries in."""
+        view = KnowledgeView(w, self.knowledge)
+        for room in rooms:
+            for r in w.relations(relation="located_in", obj=room):
+                door = w.entity(r.subject)
+                if door is None or not self.knowledge.is_a(door.category, "door"):
+                    continue
+                state = view.fact(door.id, "open")
+                if state is None or state.value is not True:
+                    continue
+                words = (door.name or door.id).lower().replace("_", " ").split()
+                if any(
+                    (p := w.entity(x)) is not None
+                    and ((p.name or "").lower() in words or x.lower() in words)
+                    for x in where
+                ):
+                    return True
+        return False
 
     # ------------------------------------------------------------------ W_h beliefs
 

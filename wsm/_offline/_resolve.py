@@ -308,6 +308,21 @@ def resolve(
         ]
         if named:
             candidates, flt = named, called
+    if not candidates and np.category is not None and " " in np.text and anchor is None:
+        # "the barbecue ashes", "the kettle water": a thing named by its holder, none seen on
+        # its own, is what the one holder so named contains
+        holder_word = np.text.rsplit(" ", 1)[0]
+        held = [
+            e
+            for e in world.entities()
+            if e.id not in exclude
+            and holder_word in _words_of(e) | {knowledge.classify(e.category or "") or ""}
+            and (holds_fact := world.fact(e.id, "contains")) is not None
+            and not holds_fact.absent
+            and knowledge.canonical(str(holds_fact.value).lower()) == np.category
+        ]
+        if len(held) == 1:
+            return Referent(np.text, [held[0].id], np.category, "found", contents=True)
     if not candidates and np.category is not None and np.head.endswith("s"):
         # "the glasses" with no spectacles here: the drinking glasses, the singular's kind
         kind = next(
@@ -386,6 +401,19 @@ def resolve(
         if name_parts:
             candidates = name_parts
             flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in name_parts))})
+    if not candidates and " " in np.text:
+        # "the shepherds pie" for a dish called "shepherd's pie from mum": the words said, their
+        # apostrophes aside, are a run of the words of the thing's name
+        said_run = f" {np.text.replace(chr(39), '')} "
+        in_name = [
+            e
+            for e in matching_entities(EntityFilter(exclude=exclude, near=near), view, knowledge)
+            if e.kind not in _NON_REFERENTS
+            and any(said_run in f" {n.lower().replace(chr(39), '')} " for n in (e.name, *e.aliases))
+        ]
+        if in_name:
+            candidates = in_name
+            flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in in_name))})
     if not candidates and np.category is None and np.modifiers and not np.possessor:
         # "the wifi bedtime thing", "the oven timer": an unknown word after a kind of device is
         # a feature of that device, so it is the device ("the mug holder" is no mug)
@@ -415,8 +443,14 @@ def resolve(
             flt = EntityFilter(names=(candidates[0].id,), exclude=exclude, most_specific=True)
         else:
             candidates = []
-    if np.plural and any(np.head in (e.name.lower(), e.id.lower()) for e in candidates):
-        np = replace(np, plural=False)  # "the chips": the thing is called that, one bag of them
+    if np.plural and any(
+        np.head in (e.name.lower(), e.id.lower())
+        or (e.kind != "person" and np.head in (a.lower() for a in e.aliases))
+        for e in candidates
+    ):
+        # "the chips": the thing is called that, one bag of them; "the leftovers": each tub
+        # of them is called so, so two such tubs are two different things it could mean
+        np = replace(np, plural=False)
     substance = bool(np.category) and _held_in_vessel(np.category or "", knowledge)
     contents = substance and any(
         not _held_in_vessel(e.category or e.id, knowledge) for e in candidates
