@@ -140,41 +140,40 @@ def scene_d_ablation(trials: int = 20, seed: int = 0) -> Ablation:
 
 def lamp_switched_off() -> wsm.ExecutionResult:
     """While the robot carries the toy, someone switches the lamp off at the wall."""
-    scene = wsm.load_scene(SCENES / "light_mid_task.json")
-
-    def someone_else(step: wsm.PlanStep) -> None:
-        if step.name == "grasp":
-            off = wsm.Fact(
-                entity="lamp",
-                attribute="power",
-                value="off",
-                channel=wsm.Channel.IOT,
-                source="wall switch",
-                timestamp=time.time(),
-            )
-            scene.world.observe(off)  # what an MQTT or Home Assistant provider would do
-
-    result, _ = run(scene, after_act=someone_else)
-    return result
+    # what an MQTT or Home Assistant provider would do
+    return _after_grasp(
+        "light_mid_task.json", "lamp", "power", "off", wsm.Channel.IOT, "wall switch"
+    )
 
 
 def second_user_objects() -> wsm.ExecutionResult:
     """After the robot picks the toy up, the child objects to shelving it."""
-    scene = wsm.load_scene(SCENES / "shelf_objection.json")
+    said = "Don't put the toy on the shelf!"
+    return _after_grasp(
+        "shelf_objection.json", "child", "request", said, wsm.Channel.USER, "microphone"
+    )
 
-    def child_objects(step: wsm.PlanStep) -> None:
+
+def _after_grasp(
+    scene_file: str, entity: str, attribute: str, value: str, channel: wsm.Channel, source: str
+) -> wsm.ExecutionResult:
+    """Run a scene in which the world changes (``entity.attribute = value``) once the robot has
+    grasped the thing, as a provider would report it mid-task."""
+    scene = wsm.load_scene(SCENES / scene_file)
+
+    def someone_else(step: wsm.PlanStep) -> None:
         if step.name == "grasp":
-            said = wsm.Fact(
-                entity="child",
-                attribute="request",
-                value="Don't put the toy on the shelf!",
-                channel=wsm.Channel.USER,
-                source="microphone",
+            change = wsm.Fact(
+                entity=entity,
+                attribute=attribute,
+                value=value,
+                channel=channel,
+                source=source,
                 timestamp=time.time(),
             )
-            scene.world.observe(said)
+            scene.world.observe(change)
 
-    result, _ = run(scene, after_act=child_objects)
+    result, _ = run(scene, after_act=someone_else)
     return result
 
 

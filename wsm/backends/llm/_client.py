@@ -12,7 +12,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from types import ModuleType
-from typing import Any, TypeVar
+from typing import Any, Generic, TypeVar
 
 from tenacity import (
     AsyncRetrying,
@@ -204,25 +204,33 @@ class _Attempts:
         self.call.latency_ms = (time.perf_counter() - self.started) * 1e3
 
 
+@dataclass(frozen=True, slots=True)
+class Exchange(Generic[T]):
+    """One stage's request to the model: what to send, the JSON Schema the reply must follow, how
+    to read it, and what to say back when a reply is refused."""
+
+    stage: str
+    messages: Sequence[Message]
+    schema_name: str
+    schema: dict[str, Any]
+    parse: Callable[[str], T]
+    retry_prompt: Callable[[str], str]
+
+
 def complete(
     config: LLMConfig,
-    stage: str,
-    messages: Sequence[Message],
-    schema_name: str,
-    schema: dict[str, Any],
-    parse: Callable[[str], T],
-    retry_prompt: Callable[[str], str],
+    exchange: Exchange[T],
     cache: ReplyCache | None = None,
 ) -> tuple[T, ModelCall]:
     """Call the model until ``parse`` accepts a reply; raises :class:`ModelCallError`."""
-    state = _Attempts(config, stage, messages, retry_prompt)
-    key = cache_key(config.model, messages, schema_name)
-    hit = _from_cache(cache, key, parse, state)
+    state = _Attempts(config, exchange.stage, exchange.messages, exchange.retry_prompt)
+    key = cache_key(config.model, exchange.messages, exchange.schema_name)
+    hit = _from_cache(cache, key, exchange.parse, state)
     if hit is not None:
         return hit, state.call
     _allowed(config, state)
     litellm = _litellm()
-    options = _request_options(config, schema_name, schema)
+    options = _request_options(config, exchange.schema_name, exchange.schema)
     state.started = time.perf_counter()  # latency is the model's, not the first import's
     try:
         for attempt in Retrying(**state.retrying_kwargs()):
@@ -231,7 +239,7 @@ def complete(
                 try:
                     response = litellm.completion(messages=state.messages, **options)
                     content = _content(response, state.call)
-                    value = parse(content)
+                    value = exchange.parse(content)
                 except Exception as exc:
                     state.failed(exc)
                     raise
@@ -245,23 +253,18 @@ def complete(
 
 async def acomplete(
     config: LLMConfig,
-    stage: str,
-    messages: Sequence[Message],
-    schema_name: str,
-    schema: dict[str, Any],
-    parse: Callable[[str], T],
-    retry_prompt: Callable[[str], str],
+    exchange: Exchange[T],
     cache: ReplyCache | None = None,
 ) -> tuple[T, ModelCall]:
     """:func:`complete` over ``litellm.acompletion`` (waits with ``asyncio.sleep``)."""
-    state = _Attempts(config, stage, messages, retry_prompt)
-    key = cache_key(config.model, messages, schema_name)
-    hit = _from_cache(cache, key, parse, state)
+    state = _Attempts(config, exchange.stage, exchange.messages, exchange.retry_prompt)
+    key = cache_key(config.model, exchange.messages, exchange.schema_name)
+    hit = _from_cache(cache, key, exchange.parse, state)
     if hit is not None:
         return hit, state.call
     _allowed(config, state)
     litellm = _litellm()
-    options = _request_options(config, schema_name, schema)
+    options = _request_options(config, exchange.schema_name, exchange.schema)
     state.started = time.perf_counter()  # latency is the model's, not the first import's
     try:
         async for attempt in AsyncRetrying(**state.retrying_kwargs()):
@@ -270,7 +273,7 @@ async def acomplete(
                 try:
                     response = await litellm.acompletion(messages=state.messages, **options)
                     content = _content(response, state.call)
-                    value = parse(content)
+                    value = exchange.parse(content)
                 except Exception as exc:
                     state.failed(exc)
                     raise

@@ -26,7 +26,7 @@ from ..._model import (
 from ..._offline._reasoner import OfflineReasoner
 from ..._reasoner import Reasoner, WorldSummary
 from ._cache import MemoryCache, ReplyCache
-from ._client import ModelCall, ModelCallError, acomplete, complete
+from ._client import Exchange, ModelCall, ModelCallError, acomplete, complete
 from ._config import LLMConfig
 from ._prompts import hypothesize_messages, retry_message, revise_messages
 from ._replies import (
@@ -91,17 +91,9 @@ class LLMReasoner(Reasoner):
         self, instruction: str, context: InteractionContext, world: WorldSummary
     ) -> Hypothesis:
         started = time.perf_counter()
-        messages = hypothesize_messages(instruction, context, world)
         try:
             proposed, call = complete(
-                self.config,
-                "hypothesize",
-                messages,
-                HYPOTHESIS_SCHEMA,
-                load_schema(HYPOTHESIS_SCHEMA),
-                lambda text: parse_hypothesis(text, world.world, context.speaker),
-                retry_message,
-                self.cache,
+                self.config, self._hypothesis_exchange(instruction, context, world), self.cache
             )
         except ModelCallError as exc:
             return self._hypothesis_failed(exc, instruction, context, world, started)
@@ -111,21 +103,25 @@ class LLMReasoner(Reasoner):
         self, instruction: str, context: InteractionContext, world: WorldSummary
     ) -> Hypothesis:
         started = time.perf_counter()
-        messages = hypothesize_messages(instruction, context, world)
         try:
             proposed, call = await acomplete(
-                self.config,
-                "hypothesize",
-                messages,
-                HYPOTHESIS_SCHEMA,
-                load_schema(HYPOTHESIS_SCHEMA),
-                lambda text: parse_hypothesis(text, world.world, context.speaker),
-                retry_message,
-                self.cache,
+                self.config, self._hypothesis_exchange(instruction, context, world), self.cache
             )
         except ModelCallError as exc:
             return self._hypothesis_failed(exc, instruction, context, world, started)
         return self._hypothesis(proposed, call, instruction, context, world)
+
+    def _hypothesis_exchange(
+        self, instruction: str, context: InteractionContext, world: WorldSummary
+    ) -> Exchange[Hypothesis]:
+        return Exchange(
+            stage="hypothesize",
+            messages=hypothesize_messages(instruction, context, world),
+            schema_name=HYPOTHESIS_SCHEMA,
+            schema=load_schema(HYPOTHESIS_SCHEMA),
+            parse=lambda text: parse_hypothesis(text, world.world, context.speaker),
+            retry_prompt=retry_message,
+        )
 
     def _hypothesis(
         self,
@@ -164,14 +160,7 @@ class LLMReasoner(Reasoner):
         started = time.perf_counter()
         try:
             parsed, call = complete(
-                self.config,
-                "revise",
-                revise_messages(_instruction(hypothesis), hypothesis, evidence, world),
-                REVISION_SCHEMA,
-                load_schema(REVISION_SCHEMA),
-                lambda text: parse_revision(text, hypothesis, world.world, evidence),
-                retry_message,
-                self.cache,
+                self.config, self._revision_exchange(hypothesis, evidence, world), self.cache
             )
         except ModelCallError as exc:
             return self._revision_failed(exc, hypothesis, evidence, world, started)
@@ -185,18 +174,23 @@ class LLMReasoner(Reasoner):
         started = time.perf_counter()
         try:
             parsed, call = await acomplete(
-                self.config,
-                "revise",
-                revise_messages(_instruction(hypothesis), hypothesis, evidence, world),
-                REVISION_SCHEMA,
-                load_schema(REVISION_SCHEMA),
-                lambda text: parse_revision(text, hypothesis, world.world, evidence),
-                retry_message,
-                self.cache,
+                self.config, self._revision_exchange(hypothesis, evidence, world), self.cache
             )
         except ModelCallError as exc:
             return self._revision_failed(exc, hypothesis, evidence, world, started)
         return _revision(parsed, call)
+
+    def _revision_exchange(
+        self, hypothesis: Hypothesis, evidence: Sequence[Evidence], world: WorldSummary
+    ) -> Exchange[ParsedRevision]:
+        return Exchange(
+            stage="revise",
+            messages=revise_messages(_instruction(hypothesis), hypothesis, evidence, world),
+            schema_name=REVISION_SCHEMA,
+            schema=load_schema(REVISION_SCHEMA),
+            parse=lambda text: parse_revision(text, hypothesis, world.world, evidence),
+            retry_prompt=retry_message,
+        )
 
     def _without_call(
         self, hypothesis: Hypothesis, evidence: Sequence[Evidence], world: WorldSummary
