@@ -14,7 +14,7 @@ from collections.abc import Iterable, Sequence
 from ._constraints import sat_h, sat_r
 from ._discrepancy import Scored
 from ._enums import Family, MismatchType, Severity, TriState
-from ._knowledge import Knowledge
+from ._knowledge import Knowledge, KnowledgeView
 from ._model import Constraint, HumanState, ViolatedConstraint
 from ._world import WorldState, WorldView
 from .taxonomy import Taxonomy
@@ -43,6 +43,8 @@ def score_constraints(
     # changed (entries hold the objects they were computed for, so ids cannot be recycled).
     memo = world._evaluations if isinstance(world, WorldState) else None
     version = world._version() if isinstance(world, WorldState) else ()
+    # the state does not change during the call: each fact is worked out once for all of them
+    view = KnowledgeView(world, knowledge, memo=True) if knowledge is not None else world
     out = []
     for c in constraints:
         if memo is not None:
@@ -57,7 +59,7 @@ def score_constraints(
             ):
                 out.append(hit[5])
                 continue
-        outcome = sat_r(c, world, knowledge)
+        outcome = sat_r(c, view, knowledge)
         value = outcome.value
         if value is not TriState.UNKNOWN and outcome.facts:
             if min(f.confidence for f in outcome.facts) < min_confidence:

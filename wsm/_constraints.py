@@ -49,7 +49,11 @@ _TRUE = Outcome(TriState.TRUE)
 
 def evaluate(predicate: Predicate, world: WorldView, knowledge: Knowledge | None = None) -> Outcome:
     """Evaluate a predicate against a world view (with commonsense defaults if given)."""
-    view: WorldView = KnowledgeView(world, knowledge) if knowledge is not None else world
+    view: WorldView = (
+        KnowledgeView(world, knowledge)
+        if knowledge is not None and not isinstance(world, KnowledgeView)
+        else world
+    )
     return _eval(predicate, view, knowledge)
 
 

@@ -63,6 +63,8 @@ class _Lookups:
     defaults: dict[tuple[str, str], tuple[Any, str] | None] = field(default_factory=dict)
     members: dict[tuple[str, str, tuple[str, ...]], bool] = field(default_factory=dict)
     narrower: dict[tuple[str, str], str | None] = field(default_factory=dict)
+    classified: dict[str, str | None] = field(default_factory=dict)
+    kinds: dict[str, str] = field(default_factory=dict)
 
 
 class Knowledge(BaseModel):
@@ -298,6 +300,16 @@ class Knowledge(BaseModel):
         words = lookups.words
         text = word.strip().lower()
         found = next((words[c] for c in (text, *singulars(text)) if c in words), None)
+        if found is None and len(text) > 3 and text[-1] not in "s " and " " not in text:
+            # "sock", "glove", "sweet": one of a kind of countable things filed only as a
+            # plural ("socks"); never a describing word ("empty" is no "empties")
+            plural = next((words[c] for c in _plurals(text) if c in words), None)
+            if (
+                plural is not None
+                and text not in self.adjectives
+                and any(self.is_a(plural, root) for root in _COUNTABLE_ROOTS)
+            ):
+                found = plural
         if len(cache) < 50_000:  # bounded: words come from instructions and scenes
             cache[word] = found
         return found
@@ -305,12 +317,18 @@ class Knowledge(BaseModel):
     def classify(self, name: str) -> str | None:
         """The category of a thing called ``name``: its own word, else its head noun, the last
         words of a compound ("cardboard box" → box, "bedside table lamp" → light)."""
+        cache = self._lookups.classified
+        hit = cache.get(name, _MISSING)
+        if hit is not _MISSING:
+            return hit  # type: ignore[return-value]
         found = self.canonical(name)
         words = name.strip().lower().replace("_", " ").split()
         for start in range(1, len(words)):
             if found is not None:
                 break
             found = self.canonical(" ".join(words[start:]))
+        if len(cache) < 50_000:
+            cache[name] = found
         return found
 
     def ancestors(self, category: str) -> frozenset[str]:
@@ -381,11 +399,21 @@ class Knowledge(BaseModel):
 
     def kind_of(self, category: str) -> str:
         """The coarse entity kind a category implies."""
-        for name in self.lineage(category):
-            spec = self.categories.get(name)
-            if spec is not None and spec.kind != "object":
-                return spec.kind
-        return "object"
+        cache = self._lookups.kinds
+        hit = cache.get(category)
+        if hit is not None:
+            return hit
+        kind = next(
+            (
+                spec.kind
+                for name in self.lineage(category)
+                if (spec := self.categories.get(name)) is not None and spec.kind != "object"
+            ),
+            "object",
+        )
+        if len(cache) < 50_000:
+            cache[category] = kind
+        return kind
 
     def default(self, category: str, attribute: str) -> tuple[Any, str] | None:
         """The default value of ``attribute`` for a category and where it comes from: the nearest
@@ -462,6 +490,18 @@ class Knowledge(BaseModel):
         )
 
 
+_COUNTABLE_ROOTS = ("clothes", "footwear", "accessory", "food", "toy", "medicine")
+
+
+def _plurals(word: str) -> tuple[str, ...]:
+    """Plural forms of a singular word ("sock" → "socks", "berry" → "berries")."""
+    if word.endswith("y") and word[-2:-1] not in ("a", "e", "o", "u"):
+        return (word[:-1] + "ies", word + "s")
+    if word.endswith(("ch", "sh", "x", "o")):
+        return (word + "es", word + "s")
+    return (word + "s",)
+
+
 def singulars(word: str) -> Iterable[str]:
     """Candidate singular forms of a (possibly plural) word, most likely first."""
     if word.endswith("ies") and len(word) > 4:
@@ -515,24 +555,39 @@ def _person_names(name: str) -> tuple[str, ...]:
 
 _STEP = re.compile(r"^\s*([A-Za-z_]+)\s*\(\s*([^,)\s]+)")
 """An execution step as the robot records it: ``Verb(thing, …)``."""
-_CLOCK = re.compile(r"^\d{1,2}:\d{2}(?::\d{2})?$")
+# "23:40", "11:40 pm", "23:40 Friday", "Fri 23:40": the local time, a weekday either side
+_CLOCK = re.compile(
+    r"^(?:[a-z]+,?\s+)?(\d{1,2}):(\d{2})(?::\d{2})?\s*(am|pm|a\.m\.|p\.m\.)?(?:,?\s+[a-z]+)?$",
+    re.IGNORECASE,
+)
 _WINDOW = re.compile(r"^(\d{1,2}:\d{2})\s*(?:-|–|to|until)\s*(\d{1,2}:\d{2})$")
 
 
 def _minutes(clock: str) -> int:
-    """Minutes since midnight of "HH:MM" (seconds ignored)."""
-    hours, minutes = clock.split(":")[:2]
-    return int(hours) * 60 + int(minutes)
+    """Minutes since midnight of "HH:MM" (seconds, a weekday ignored; "11:40 pm" is 23:40)."""
+    said = _CLOCK.match(clock)
+    if said is None:
+        hours, minutes = clock.split(":")[:2]
+        return int(hours) * 60 + int(minutes)
+    hour, half = int(said.group(1)) % 24, (said.group(3) or "").lower()[:1]
+    if half == "p" and hour < 12:
+        hour += 12
+    elif half == "a" and hour == 12:
+        hour = 0
+    return hour * 60 + int(said.group(2))
 
 
 class KnowledgeView:
     """A world view that falls back to commonsense defaults for attributes nobody observed."""
 
-    def __init__(self, world: WorldView, knowledge: Knowledge) -> None:
+    def __init__(self, world: WorldView, knowledge: Knowledge, *, memo: bool = False) -> None:
+        """``memo``: remember each fact looked up, for a world that does not change while the
+        view is in use (one hypothesis reads the same facts many times)."""
         self._world = world
         self.knowledge = knowledge
         self._names_stamp: Any = None
         self._names: dict[str, tuple[str, ...]] = {}
+        self._memo: dict[tuple[str, str], Fact | None] | None = {} if memo else None
 
     def entity(self, entity_id: str) -> Entity | None:
         return self._world.entity(entity_id)
@@ -717,6 +772,10 @@ class KnowledgeView:
             ),
             None,
         )
+        if clock is None and window.timestamp and not window.stale:
+            # no clock on record: the time the rule was read (a fresh reading) is the time now
+            read_at = datetime.datetime.fromtimestamp(window.timestamp, tz=datetime.UTC)
+            clock = window.model_copy(update={"value": read_at.strftime("%H:%M")})
         if clock is None:
             return None
         now, start, end = (_minutes(t) for t in (str(clock.value).strip(), *span.groups()))
@@ -856,6 +915,16 @@ class KnowledgeView:
         )
 
     def fact(self, entity_id: str, attribute: str) -> Fact | None:
+        memo = self._memo
+        if memo is None:
+            return self._fact(entity_id, attribute)
+        key = (entity_id, attribute)
+        if key in memo:
+            return memo[key]
+        found = memo[key] = self._fact(entity_id, attribute)
+        return found
+
+    def _fact(self, entity_id: str, attribute: str) -> Fact | None:
         observed = self._world.fact(entity_id, attribute)
         if observed is not None and not observed.absent:
             return observed

@@ -85,6 +85,8 @@ class WorldState:
         # (the parent's entities it was built from, every entity): rebuilt when either changes.
         self._entity_cache: tuple[tuple[Entity, ...], tuple[Entity, ...]] | None = None
         self._history: dict[tuple[str, str], list[Fact]] = {}
+        self._latest_facts: dict[tuple[str, str], Fact] = {}
+        """Each attribute's latest fact, kept on every observation: most reads want only that."""
         self._relations: list[Relation] = []
         self._graph: nx.MultiDiGraph[str] | None = None
         self._subscribers: list[Callable[[tuple[Fact, ...]], None]] = []
@@ -120,7 +122,11 @@ class WorldState:
                     self._entities[fact.entity] = Entity(id=fact.entity)
                     self._entity_cache = None
                     self._graph = None
-                self._history.setdefault((fact.entity, fact.attribute), []).append(fact)
+                key = (fact.entity, fact.attribute)
+                self._history.setdefault(key, []).append(fact)
+                current = self._latest_facts.get(key)
+                if current is None or fact.timestamp >= current.timestamp:
+                    self._latest_facts[key] = fact
             if items:
                 self._graph = None
                 self._generation += 1
@@ -222,9 +228,12 @@ class WorldState:
 
     def fact(self, entity_id: str, attribute: str, *, at: float | None = None) -> Fact | None:
         """The current fact for ``entity.attribute`` (or the latest one at time ``at``)."""
-        with self._lock:
-            local = self._history.get((entity_id, attribute))
-            best = _latest(local, at) if local else None
+        if at is None:
+            best = self._latest_facts.get((entity_id, attribute))
+        else:
+            with self._lock:
+                local = self._history.get((entity_id, attribute))
+                best = _latest(local, at) if local else None
         if self._parent is not None:
             inherited = self._parent.fact(entity_id, attribute, at=at)
             if inherited is not None and (best is None or inherited.timestamp > best.timestamp):
@@ -300,6 +309,12 @@ class WorldState:
             elif r.object == entity_id:
                 related.add(r.subject)
         if rooms:
+            # the glue gun on the craft table: whoever is in the room the table stands in too
+            held = {x for x in rooms if (c := self.entity(x)) is not None and c.kind != "room"}
+            if held:
+                rooms |= {
+                    r.object for r in edges if r.relation == "located_in" and r.subject in held
+                }
             related |= {
                 r.subject for r in edges if r.relation == "located_in" and r.object in rooms
             }

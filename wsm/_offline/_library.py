@@ -66,6 +66,9 @@ class RoleSpec(_Spec):
     words: tuple[str, ...] = ()
     """Words that fill this role whatever else they name: a sport or a show to put on a player
     ("stick the football on the telly": the match, not a ball), read as such before any thing."""
+    made: bool = False
+    """The filler is made by the command ("make Jean some toast"): its kind, never a thing
+    already in the scene."""
     mentioned: bool = False
     """Filled by what the clause's words mention, not by a noun phrase of its own ("tell me what
     medication Mrs Allen is on": the medicine, and Mrs Allen): a person named in the clause for a
@@ -181,6 +184,21 @@ class PreconditionSpec(_Spec):
         """Every ``$name`` the predicate template refers to (computed once per rule)."""
         return frozenset(_template_roles(self.predicate))
 
+    @cached_property
+    def deciding_channels(self) -> tuple[Channel, ...]:
+        """Channels of the checks that establish an attribute the condition actually reads."""
+        used = _attributes_in(self.predicate)
+
+        def reads(spec: EvidenceSpec) -> set[str]:
+            found = {attribute for _, attribute in spec.reads}
+            if spec.scope is not None:
+                named = spec.scope.get("attributes") or [spec.scope.get("attribute")]
+                found |= {str(a) for a in named}
+            return found
+
+        deciding = [e.channel for e in self.evidence if reads(e) & used]
+        return tuple(dict.fromkeys(deciding or [e.channel for e in self.evidence]))
+
 
 class HazardSpec(PreconditionSpec):
     """A hazard rule (``data/hazards.json``): a precondition shared by several actions, written
@@ -203,6 +221,9 @@ class SettingSpec(_Spec):
     """Unit words that imply it ("degrees", "°c")."""
     unit: str = ""
     """How values are written in messages."""
+    values: tuple[str, ...] = ()
+    """Named values that imply it ("blue", "warm white" for the colour); such a setting has no
+    numeric range."""
 
 
 class EffectSpec(_Spec):
@@ -248,8 +269,20 @@ class NeedSpec(_Spec):
     """The command the need asks for when nothing else is said: ``command`` with ``{thing}``
     ("turn on the {thing}") and the ``categories`` of the thing ("It's freezing": the heater)."""
 
+    @cached_property
+    def stated(self) -> re.Pattern[str]:
+        """Any of the phrases as whole words: one search tells whether the need is stated."""
+        return re.compile(r"\b(?:" + "|".join(map(re.escape, self.phrases)) + r")\b")
+
 
 _ROLE = re.compile(r"[a-z_]+")
+
+
+def _by_first_word(phrases: list[str]) -> dict[str, tuple[str, ...]]:
+    grouped: dict[str, list[str]] = {}
+    for phrase in phrases:
+        grouped.setdefault(phrase.split(" ", 1)[0].rstrip(","), []).append(phrase)
+    return {first: tuple(group) for first, group in grouped.items()}
 
 
 def _template_roles(template: Any) -> Iterator[str]:
@@ -270,6 +303,7 @@ class _Index:
     verbs: dict[str, list[tuple[tuple[str, ...], str]]]
     heads: frozenset[str]
     polite: tuple[str, ...]
+    polite_by_first: dict[str, tuple[str, ...]]
     preconditions: dict[str, tuple[PreconditionSpec, ...]]
     respell: re.Pattern[str] | None
 
@@ -317,6 +351,7 @@ class ActionLibrary(_Spec):
             verbs=verbs,
             heads=frozenset(verbs),
             polite=tuple(sorted(self.polite, key=len, reverse=True)),
+            polite_by_first=_by_first_word(sorted(self.polite, key=len, reverse=True)),
             preconditions={
                 name: spec.preconditions + tuple(h for h in self.hazards if name in h.actions)
                 for name, spec in self.actions.items()
@@ -349,9 +384,12 @@ class ActionLibrary(_Spec):
         """Every word a verb phrase can start with."""
         return self._index.heads
 
-    def polite_prefixes(self) -> tuple[str, ...]:
-        """The politeness prefixes, longest first."""
-        return self._index.polite
+    def polite_prefixes(self, first: str | None = None) -> tuple[str, ...]:
+        """The politeness prefixes, longest first; only those whose first word is ``first``
+        when it is given (a text can only start with those)."""
+        if first is None:
+            return self._index.polite
+        return self._index.polite_by_first.get(first, ())
 
     def extend(
         self,
@@ -390,3 +428,18 @@ def load_library() -> ActionLibrary:
     library["hazards"] = hazards["hazards"]
     library["settings"] = devices["settings"]
     return ActionLibrary.model_validate(library)
+
+
+def _attributes_in(template: Any) -> set[str]:
+    """Every attribute a predicate template reads (``attribute`` fields and compared pairs)."""
+    if isinstance(template, dict):
+        found = {str(template["attribute"])} if "attribute" in template else set()
+        for key in ("left", "right"):
+            if isinstance(template.get(key), list | tuple) and len(template[key]) == 2:
+                found.add(str(template[key][1]))
+        for value in template.values():
+            found |= _attributes_in(value)
+        return found
+    if isinstance(template, list):
+        return {a for item in template for a in _attributes_in(item)}
+    return set()

@@ -11,7 +11,7 @@ import unicodedata
 from dataclasses import dataclass, field, replace
 
 from .._knowledge import Knowledge
-from ._library import ActionLibrary, ActionSpec
+from ._library import ActionLibrary, ActionSpec, RoleSpec
 
 __all__ = ["Clause", "NounPhrase", "ParsedInstruction", "parse", "quantity", "split_speakers"]
 
@@ -83,15 +83,23 @@ _SPATIAL = (
 _EVERY = re.compile(r"^(?:every|each|every single)\s+(?!one\b|other\b|time\b|day\b)([a-z].*)$")
 _QUANTIFIED = re.compile(
     r"^(one|any|either|some|all|both|each|several|a few|a couple|(?:the )?rest|half|most"
+    # "2 of her tablets", "three of the biscuits": a count of the things themselves
+    r"|two|three|four|five|six|\d{1,2}"
     r"|a bit|a little|a piece|a slice|a drop|a splash) of "
-    r"(?:the |my |your |these |those |this |that |his |her |our |their )?(.+)$"
+    # "a few of those in the dish": a pronoun before a place is no determiner
+    r"(?:(?:the |my |your |these |those |this |that |his |her |our |their )"
+    r"(?!(?:in|on|from|out|off|at|by|inside|under)\b))?(.+)$"
 )
 # "a plate of the potato salad", "a portion of the lasagne": a serving of the food itself
 _SERVING = re.compile(
-    r"^(?:a|an|another|one more) (?:(?:good|big|little|small|quick|decent|generous|tiny) )?"
+    r"^(?:(?:a|an|another|one more|two|three|four|a few|\d+) )?"
+    r"(?:(?:good|big|little|small|quick|decent|generous|tiny|thin|thick|fresh|second) )?"
     r"(?:plate|plateful|portion|serving|helping|spoonful|scoop|dollop|dish|bit"
     # "a good squirt of lighter fluid", "another splash of oil": a measure of the stuff itself
-    r"|squirt|splash|spritz|dash|drizzle|glug|pinch|sprinkle|squeeze|dab|blob|splodge|spray) of "
+    r"|squirt|splash|spritz|dash|drizzle|glug|pinch|sprinkle|squeeze|dab|blob|splodge|spray"
+    # "a couple of slices of toast", "a coat of that wood stain", "two rounds of sandwiches"
+    r"|slices?|rounds?|pieces?|rashers?|wedges?|chunks?|squares?|handfuls?|knobs?|coats?"
+    r"|layers?|lick|dollops?|scoops?|spoonfuls?|helpings?|portions?|servings?) of "
     r"(?:the |my |your |these |those |this |that |his |her |our |their )?(.+)$"
 )
 _SPATIAL_RE = re.compile(r"(?<=\S)\s+(" + "|".join(re.escape(m) for m in _SPATIAL) + r")\s+(.+)$")
@@ -106,7 +114,10 @@ _CLAUSE_SPLIT = re.compile(
     r"(\s*,\s*(?:and then|and after that|then|and|but|after that)\s+|\s*,\s*"
     r"|\s+(?:and then|and after that|then|and|but|after that)\s+)"
 )
-_CONTRAST = re.compile(r"(?:,\s*|\s+)(?:but not|not|rather than|instead of)\s+(.+)$")
+_CONTRAST = re.compile(
+    r"(?:,\s*|\s+)(?:but not|not|rather than|instead of|except(?: for)?|apart from|other than"
+    r"|bar)\s+(.+)$"
+)
 # "…, the usual cotton wash", "… on the eco programme": the mode a device is to run, in
 # apposition or after "on"/"with"/"using" (never "in": "put the shirt in the wash" is a place)
 _MODE = re.compile(
@@ -230,6 +241,9 @@ def split_speakers(text: str) -> list[tuple[str | None, str]]:
 def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInstruction:
     """Parse an utterance into clauses (one per command)."""
     clean = library.respell(normalise(text))
+    if _PLACE_DEGREE_CUE.search(clean):
+        # "right up against the rack", "just next to the door": how close, not part of the thing
+        clean = _PLACE_DEGREE.sub("", clean)
     purposes: list[str] = []
     clauses: list[Clause] = []
     unmapped: list[str] = []
@@ -242,11 +256,26 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
         if not sentence:
             continue
         sentence, found = _needs(sentence, library)
+        if _DENIED_CUE.search(sentence):
+            # "Leo's not to have any more biscuits", "no sweets for the kids": a wish that the
+            # robot not give it, said as a statement
+            sentence = _denied(sentence)
         purposes.extend(found)
         if not sentence or _only_filler(sentence, library):
             continue  # "… . when you get a sec": how or when the command before is to be done
+        loud = _LOUD_TAIL.search(sentence) if "," in sentence else None
+        if loud is not None and _LOUD_REMARK.match(loud.group(1).strip()):
+            sentence = sentence[: loud.start()]  # "play some songs, full volume": how loud
+            remarks.append(loud.group(1))
+        else:
+            loud = None
         parts = _clauses(_NICE_AND.sub(r"\1 ", sentence), library, knowledge)
         for k, part in enumerate(parts):
+            if clauses and clauses[-1].action in _PLAYS and _LOUD_REMARK.match(part):
+                if "play_loud" in library.actions:  # "play some music, volume all the way up"
+                    clauses[-1] = replace(clauses[-1], action="play_loud")
+                remarks.append(part)
+                continue
             clause = _clause(part, library, knowledge)
             if clause is None:
                 # "ugh it's way too loud": a remark after an interjection is still a remark
@@ -254,7 +283,10 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
                 if _is_statement(part) or _is_statement(bare):
                     mentions.extend(_mentions(part, knowledge))
                     continue
-                if _is_remark(bare, stripped, library, knowledge):
+                if _is_remark(bare, stripped, library, knowledge) or (
+                    clauses and len(bare.split()) <= 2 and _only_adjectives(bare, knowledge)
+                ):
+                    # "get the pan going, empty", "…, nice and dry": how the thing should be
                     # "plates are piling up": context, if a command is said beside it; said
                     # alone, it is asked about
                     remarks.append(part)
@@ -272,6 +304,13 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
                 unmapped.append(part)
             else:
                 clauses.append(clause)
+        if (
+            loud is not None
+            and clauses
+            and clauses[-1].action == "play"
+            and _PLAYS_LOUD in library.actions
+        ):
+            clauses[-1] = replace(clauses[-1], action=_PLAYS_LOUD)
     if not clauses:
         unmapped.extend(addresses)  # with no request at all, it may have been one after all
         if not purposes:  # "brr, it's freezing. kids are asleep": the complaint is the request
@@ -284,13 +323,38 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     return ParsedInstruction(clauses, purposes, unmapped, mentions)
 
 
+_DENIED_CUE = re.compile(r"\bnot (?:to|allowed)\b|n't (?:allowed|have)\b|\bcannot have\b|^no ")
+_WHO = r"(?P<who>(?:the |my |our )?[a-z]+)"
+_WHEN_TAIL = r"(?:\s+(?:today|tonight|now|anymore|any more|before \w+|until \w+|till \w+))*"
+_DENIED_TO = re.compile(
+    r"^" + _WHO + r"(?:'s|'re|\s+is|\s+are)?\s+(?:not (?:to have|to get|allowed)|isn't allowed"
+    r"|aren't allowed|can't have|cannot have|mustn't have|shouldn't have|isn't to have"
+    r"|aren't to have)\s+(?:any more |any |more |another )?(?P<what>[\w' -]+?)" + _WHEN_TAIL + "$"
+)
+_NO_FOR = re.compile(r"^no (?:more )?(?P<what>[\w' -]+?) for " + _WHO + _WHEN_TAIL + "$")
+
+
+def _denied(sentence: str) -> str:
+    """ "Leo's not to have any more biscuits" as "don't give leo any biscuits"."""
+    m = _DENIED_TO.match(sentence) or _NO_FOR.match(sentence)
+    if m is None or m.group("who") in ("i", "you", "we", "it", "that", "this", "there"):
+        return sentence
+    return f"don't give {m.group('who')} any {m.group('what')}"
+
+
+_PLACE_DEGREE_CUE = re.compile(r"\b(?:right|just|directly|straight)\s")
+_PLACE_DEGREE = re.compile(
+    r"(?<=[a-z])\s+(?:right|just|directly|straight)(?:\s+up)?(?=\s+(?:against|next to|beside"
+    r"|by|behind|under|underneath|in front of|on top of|alongside|up against|close to)\s)"
+)
 _RUN_ON = re.compile(
     r"(?<=[a-z0-9])\s+(?=(?:im|i'm|i am|ive|i've|we're|we are|theres|i|he's|she's|they're|hes"
     r"|shes|theyre)\s+[a-z]"
     # "chuck water on the pan its on fire": "it's" and a state run on as a remark, not "its"
     # owning a thing ("in its bed")
     # "open the door its the pizza man": "it's" and a determiner (no thing is "its the …")
-    r"|(?:its|it's)\s+(?:the|a|an|only|nearly|almost|time|late|me|us|him|her|them"
+    r"|(?:its|it's)\s+(?:the|a|an|only|nearly|almost|time|late|me|us|him|her|them|my|your|our"
+    r"|his|their"
     r"|on fire|on|off|not|too|so|really|very|still|just|all"
     r"|been|gone|ready|done|urgent|broken|stuck|empty|full|hot|cold|wet|[a-z]+ing)\b)"
 )
@@ -417,14 +481,24 @@ _SUBORDINATORS = frozenset(
 _FELT_WHERE = r"(?:\s+(?:in|out|up|down|over|back)\s+(?:here|there))?"
 
 
+_NEED_OBJECT = (
+    r"\s+(?:the|a|an|some|my|our|his|her|their|it|them|this|that|these|those|up|over|off|down"
+    r"|away)\b"
+)
+
+
 def _needs(sentence: str, library: ActionLibrary) -> tuple[str, list[str]]:
     found: list[str] = []
     for need in library.needs.values():
+        if not need.stated.search(sentence):
+            continue
         for phrase in sorted(need.phrases, key=len, reverse=True):
-            if re.search(rf"\b{re.escape(phrase)}\b", sentence):
+            # "I'm boiling the pasta", "I'm roasting a chicken": a verb with its object, no need
+            said = rf"\b{re.escape(phrase)}\b(?!{_NEED_OBJECT})"
+            if re.search(said, sentence):
                 found.append(need.purpose)
                 # "it's freezing in here", "so cold up here": where the need is felt goes too
-                gone = rf"\s*\b{re.escape(phrase)}\b{_FELT_WHERE}"
+                gone = rf"\s*{said}{_FELT_WHERE}"
                 sentence = re.sub(gone, "", sentence).strip(" ,")
                 break
     return sentence, found
@@ -463,13 +537,20 @@ _STATEMENT = re.compile(
     r"|^(?:that'll|thatll|this'll|that'd|that must|that should|(?:it's |its )?time for"
     r"|(?:i'm |we're )?here (?:to|about|for|from|with))\s+\w"
     # "my cousin's at the door", "the twins are in the garden": where someone or something is
-    r"|^(?:" + _SUBJECT_DETS + r"\s+)?(?:\w+\s+)?\w+(?:'s|'re| is| are)\s+(?:at|in|by|outside)"
+    r"|^(?:" + _SUBJECT_DETS + r"\s+)?(?:\w+\s+){0,2}\w+(?:'s|'re| is| are)\s+(?:at|in|by|outside)"
     r"\s+(?:the|his|her|my|our|their)\s+\w+$"
     # "just checking in on her", "only asking": a remark about oneself, not a command
     r"|^(?:just|only)\s+\w+ing\b"
     # "check he's eaten", "make sure she's taken them": a look at how someone is doing, no step
     r"|^(?:check|double check|make sure|see)\s+(?:that\s+|if\s+|whether\s+)?(?:he|she|they"
     r"|he's|she's|they're|hes|shes|theyre)\s+\w"
+    # "the box on the stairs needs to go down to the shop", "the bins need to go out": what a
+    # thing needs, said before the command that sees to it
+    r"|^(?:the|my|our|your|his|her|their|these|those|this|that)\s+(?:[\w'-]+\s+){1,5}?(?:needs"
+    r"|need|has|have)\s+to\s+(?:go|come|be|get)\b"
+    # "see if the dal's done", "check whether the rice is cooked": a look at how a thing is doing
+    r"|^(?:check|double check|see)\s+(?:if|whether)\s+(?:the|my|our|his|her|their|[a-z]+'s)\s+"
+    r"\w+(?:'s|'re|\s+(?:is|are|has|have|looks|needs))\b"
     # "just started my shift", "only just got in": a report on oneself, its "I" dropped
     r"|^(?:(?:i've|ive|i have|i)\s+)?(?:only\s+)?just\s+(?:started|finished|got|arrived"
     r"|clocked|come|woken|landed|walked|popped|sat|logged|signed)\b"
@@ -600,7 +681,22 @@ _EXCLAMATION = re.compile(r"^(?:what an?|such an?)\s+\w")
 _DROPPED_SUBJECT = re.compile(
     r"^(?:(?:i\s+)?(?:can't|cant|cannot|can not|couldn't|couldnt|can barely|can hardly)\s+"
     r"(?:hear|see|sleep|think|read|breathe|concentrate|focus|stand|feel)|(?:barely|hardly)\s+"
-    r"(?:hear|see|sleep|read)|dying for|gasping for|desperate for)\b"
+    r"(?:hear|see|sleep|read)|dying for|gasping for|desperate for"
+    # "looks like rain later", "feels a bit chilly", "gonna rain": the weather, its "it" dropped
+    r"|(?:looks|seems|sounds|feels|smells)(?=\s+\w)|(?:gonna|going to|supposed to|meant to"
+    r"|due to|forecast to)\s+(?:rain|snow|pour|drizzle|storm|be\s+(?:wet|dry|hot|cold|sunny))"
+    # "need to check the meter", "got to be off by six": what the speaker must do, "I" dropped
+    r"|(?:need|have|got|trying|hoping|meant|supposed)\s+to(?=\s+(?!you\b|u\b)\w)"
+    r"|gotta(?=\s+(?!you\b|u\b)\w)"
+    # "…, two sugars", "…, milk no sugar", "…, no ice": how a drink or dish is to come
+    r"|(?:(?:white|black|milky|strong|weak|with|without|no|one|two|three|extra|just|a splash of"
+    r"|a dash of|a drop of|lots of|plenty of|easy on the|hold the|and)\s+)+"
+    r"(?:sugars?|milk|ice|sweeteners?|lemon|salt|pepper|sauce|ketchup|mayo|butter|cream|foam"
+    r"|gravy|dressing|onions?)(?:\s+(?:and|no|with)\s+\w+)*$"
+    r"|(?:milk|sugar|ice|cream|sauce)\s+(?:but\s+)?no\s+(?:sugar|milk|ice|cream|sauce)$"
+    # "got a thumping head", "feeling a bit rough", "bit of a headache": how the speaker is
+    r"|(?:got|gotten|feeling)\s+(?:a|an|such a|this|that|the|my|so|really|proper|quite|bit)"
+    r"|(?:a\s+)?bit of a\s+\w+|as it is$|as it stands$)\b"
 )
 # "…, hot setting", "…, on high", "…, full blast", "…, quick wash": how to run it, said after
 _HOW_IT_COMES = (
@@ -619,6 +715,19 @@ _SETTING_REMARK = re.compile(
     r"|slow|half|top)(?:\s+(?:setting|mode|cycle|programme|program|speed|heat|power|wash"
     r"|spin|temp|temperature))?)$"
 )
+# "…, volume all the way up", "…, full volume", "as loud as it goes": said after a command to
+# play something, it is played loud
+_LOUD_REMARK = re.compile(
+    r"^(?:and\s+|with\s+)?(?:(?:the\s+)?(?:volume|sound)\s+(?:all\s+the\s+way\s+|right\s+|way\s+"
+    r"|turned\s+|cranked\s+|whacked\s+)?up(?:\s+(?:full|high|loud))?"
+    r"|(?:the\s+)?(?:volume|sound)\s+(?:on|at|to|up\s+to)\s+(?:full|max|maximum|the\s+max|100)"
+    r"|(?:on\s+)?(?:full|max|maximum|top)\s+(?:volume|blast)|(?:nice\s+and\s+|really\s+|super\s+"
+    r"|extra\s+|very\s+)?loud(?:ly)?|as\s+loud\s+as\s+(?:it\s+goes|it\s+will\s+go|you\s+can"
+    r"|possible))$"
+)
+_LOUD_TAIL = re.compile(r",\s*([^,]+)$")
+_PLAYS = frozenset(["play", "play_loud"])
+_PLAYS_LOUD = "play_loud"
 _TIME_NOUNS = frozenset(["day", "week", "morning", "night", "evening", "afternoon", "weekend"])
 _PLAIN_ADJECTIVES = frozenset(["long", "busy", "lovely", "tired", "great", "hard", "mad", "bad"])
 
@@ -731,12 +840,40 @@ def _clauses(sentence: str, library: ActionLibrary, knowledge: Knowledge) -> lis
         after_serial, serial = serial, False
         described = out and _is_statement(out[-1]) and _only_adjectives(stripped, knowledge)
         carries = out and _continues_noun_phrase(stripped, library, knowledge)
+        if carries and "," in separator and len(stripped.split()) == 1:
+            # "get the pan going, empty": a state said after a comma, not another thing
+            carries = not (
+                _only_adjectives(stripped, knowledge) and _base(stripped) in library.verb_heads()
+            )
+        if carries and out and _another_switch(out[-1], stripped):
+            # "turn the lamp on and the fan off", "set the oven to 200 and the timer to 20":
+            # a second command whose verb is the first one's
+            carries = False
+            piece = (
+                f"{_base(out[-1].split()[0])} {piece}" if _GAPPED_SETTING.match(stripped) else piece
+            )
         if not after_serial and (described or carries):
             # "he likes it nice and warm": a describing word carries on the remark
             out[-1] = f"{out[-1]}{separator}{piece}"
         else:
             out.append(piece)
     return out
+
+
+def _another_switch(before: str, piece: str) -> bool:
+    """Whether ``piece`` after "and" is a second device command with its verb left out: a thing
+    and a particle after a command ending in another particle ("… the lamp on and the fan
+    off"), or a thing and a value after a command that sets one ("set X to 20 and Y to 15")."""
+    last = before.split()[-1]
+    words = piece.split()
+    if last in ("on", "off", "up", "down") and words[-1] in ("on", "off", "up", "down"):
+        return _VERBLESS.match(piece) is not None
+    first = _base(before.split()[0])
+    return (
+        first in _SETTING_VERBS
+        and re.search(r"\s(?:to|at)\s+(?:\d|minus\b)", before) is not None
+        and _GAPPED_SETTING.match(piece) is not None
+    )
 
 
 _SERIAL_VERBS = frozenset(["go", "come", "nip", "pop", "run", "hurry", "try", "go on", "quickly"])
@@ -797,16 +934,13 @@ def _verb_beyond(text: str, prefix: str, first: str, library: ActionLibrary) -> 
 
 
 def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
-    prefixes = library.polite_prefixes()
     changed = True
     stripped = False
     while changed:
         changed = False
         text = text.strip(" ,")
         first = text.split(" ", 1)[0].rstrip(",")
-        for prefix in prefixes:
-            if not prefix.startswith(first):
-                continue  # cheap test first: most prefixes do not share the first word
+        for prefix in library.polite_prefixes(first):
             if text == prefix or text.startswith(prefix + " ") or text.startswith(prefix + ","):
                 if _verb_beyond(text, prefix, first, library):
                     break  # "could we have the salt": a verb phrase, not politeness
@@ -821,7 +955,8 @@ def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
 
 _TRAILING_ENDEARMENT = re.compile(
     r"\b(in|up|on|off|out|down|over|round|back|me|us|it|him|her|them|please|thanks|cheers|ta"
-    r"|thx),?\s+(?:love"
+    # "turn it up a bit love": after a degree too
+    r"|thx|bit|tad|touch|notch|you),?\s+(?:love"
     r"|dear|darling"
     r"|sweetheart|hun|mate|pet)\s*$"
 )
@@ -832,6 +967,7 @@ _TRAILING_POLITE = re.compile(
     r"(?:\s*(?:,\s*)?\b(?:please|pls|plz|for me|now|right now|cheers|ta|thx|ty"
     # a tag question ("pop the kettle on would you"): politeness, not part of the object
     r"|would you|will you|could you|can you|would u|will u|can u|yet|just yet|for now"
+    r"|would ya|will ya|could ya|can ya|would you mind|if you would|if you could|ta very much"
     r"|thanks|thank you|thank u|thanku"
     # a sign-off: a laugh or a kiss ("… lol", "… x"), a goodnight ("…, night all")
     r"|lol|lmao|haha|hehe|ha|x|xx|xxx|night all|night night|nighty night|night everyone"
@@ -917,7 +1053,14 @@ _POSITION_AHEAD = re.compile(
 
 
 _TRAILING_DEGREE = re.compile(
-    r"(?<=\S)\s+(?:a (?:little )?bit|a little|a touch|a tad|slightly|a notch)(?: more| less)?$"
+    r"(?<=\S)\s+(?:a (?:little )?bit|a little|a touch|a tad|slightly|a notch"
+    # "open the window a crack", "pull the door to halfway": how far
+    r"|a crack|an inch|a few inches|a little way|part way|partway|halfway|half way|wide)"
+    r"(?: more| less)?$"
+    # "bump it up a couple of degrees", "turn it down by 2 degrees": by how much, not to what
+    r"|(?<=[a-z])(?<!\bto)(?<!\bat)\s+(?:by\s+(?:\d+|a couple of|a few|one|two|three)|a couple of"
+    r"|a few|one|two|three|a)\s+(?:more\s+)?(?:degrees?|notch(?:es)?|clicks?|percent|%)$"
+    r"|\s+a degree or two$"
 )
 
 
@@ -943,13 +1086,24 @@ _TRAILING_WHEN = re.compile(
     r"(?<=\S)(?:\s*,)?\s+(?:(?:real |really |nice and |very )?quick(?:ly)?|asap|straight away"
     r"|right away|immediately|in a (?:bit|sec|second|minute|min|mo|moment|jiffy|while|tick)"
     r"|in (?:a few|two|five|ten|\d+) (?:minutes|mins|min|secs|seconds)"
-    r"|(?:till|until|til|by) " + _TIME + r"|(?:at|around|about) \d{1,2}(?:[:.]\d\d)?\s*(?:am|pm"
+    r"|(?:till|until|til|by) "
+    + _TIME
+    + r"|(?:till|until|til) (?:about |around |roughly )?(?:"
+    + _TIME
+    + r"|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve)(?:ish)?"
+    r"|(?:at|around|about) \d{1,2}(?:[:.]\d\d)?\s*(?:am|pm"
     r"|o'?clock)|(?:at|around) (?:noon|midday|midnight|bedtime|teatime|lunchtime)"
     r"|when(?:ever)? you (?:get|have|find) a (?:sec|second|minute|min|mo|moment|chance)"
     r"|when(?:ever)? (?:you|u)(?:'re| are|re|r)? (?:can|free|ready|done)|if (?:you|u) can"
     r"|if you don't mind|if you dont mind|if you get a (?:sec|chance|minute)|later(?: on)?"
     r"|if poss(?:ible)?|if (?:that's|thats|that is|it's|its) (?:ok|okay|alright|all right|fine)"
     r"|whenever|no rush|no hurry|tonight|today"
+    # "lock the back door before bed", "… after tea": when, its subject unsaid
+    r"|(?:before|after) (?:bed|bedtime|tea|dinner|lunch|breakfast|school|work|dark|supper)"
+    # "a glass of juice with his breakfast", "his tablets with dinner": when, beside a meal
+    r"|with (?:(?:his|her|my|their|your|our|the) )?(?:breakfast|lunch|dinner|tea|supper|meal|food)"
+    # "leave it on overnight", "keep it running all night", "on all day": for how long
+    r"|overnight|all (?:night|day|evening|afternoon|morning|weekend)(?: long)?"
     r"|this (?:morning|afternoon|evening)|first thing(?: tomorrow)?|again|as well|too"
     r"|for (?:a (?:bit|while|sec|second|minute|min|mo|moment)|a few (?:minutes|mins))"
     # how long or how far, said after the command: "3 mins", "for tonight", "full blast"
@@ -972,6 +1126,53 @@ def _before_head(text: str, position: str) -> str:
     return " ".join([*words[:at], position, *words[at:]])
 
 
+# "set the porch light to come on at sunset", "have the heating go off at 10": a schedule, the
+# time kept as the clause's mode
+_SCHEDULED = re.compile(
+    r"^(?:make sure|ensure|set|schedule|program|programme|get|have|make|put|can|could)"
+    r" (?P<np>.+?) (?:to |will )?"
+    r"(?P<what>(?:come|turn|switch|go|shut)s? (?:on|off)|starts?|stops?)(?: automatically)?"
+    r" (?P<when>(?:at|every|each|from|by|when|around|after|daily|nightly|in the|on) .+)$"
+)
+# "put the porch light on at dusk", "switch the heating off every night at 11": at a time of
+# day, not now
+_SWITCHED_AT = re.compile(
+    r"^(?:turn|put|switch|flick|pop) (?P<np>.+?) (?P<what>on|off) (?P<when>(?:at|every|each)"
+    r" (?:sunset|sunrise|dusk|dawn|midnight|noon|midday|\d{1,2}(?::\d{2})?\s*(?:am|pm)?"
+    r"|(?:day|night|evening|morning|weekday)\b).*)$"
+)
+_SCHEDULE_TIME = re.compile(
+    r"\b(sunset|sunrise|dusk|dawn|midnight|noon|midday|\d{1,2}(?::\d{2})?\s*(?:am|pm)?)\b"
+)
+# "set the volume to 30 on the kitchen speaker": the setting named before its device
+_SETTING_FIRST = re.compile(
+    r"^(set|turn|put|change|adjust) (?:the )?(volume|brightness|temperature|sound|speed|colour"
+    r"|color)( up| down)? (to .+?) (?:on|of|for|in) (.+)$"
+)
+# "lights off", "heating on please", "music on in the kitchen", "volume down on the tv": a
+# device and where it should go, the verb unsaid
+_VERBLESS = re.compile(
+    r"^(?P<np>(?:(?:the|all the|my|our|all)\s+)?[a-z][a-z' -]*?)\s+(?P<way>on|off|up|down)"
+    r"(?P<rest>\s+(?:in|on|for|at)\s+.+)?$"
+)
+_VERBLESS_SETTING = re.compile(
+    r"^(?:the\s+)?(volume|brightness|heat|sound)\s+(up|down)\s+on\s+(.+)$"
+)
+_VERBLESS_COLOUR = re.compile(
+    r"^(?:the )?([a-z][a-z ]*?) (warm white|cool white|red|blue|green|yellow|purple|pink|orange"
+    r"|violet|teal|cyan|magenta|turquoise|lilac|lavender|amber|gold|indigo|lime)$"
+)
+# "set the thermostat to 20 and the tv volume to 15": the verb said once for both
+_GAPPED_SETTING = re.compile(r"^(?:the|my|our)\s+[a-z][a-z' ]*?\s+(?:to|at)\s+(?:\d|minus\b)")
+_SETTING_VERBS = frozenset(["set", "turn", "put", "change", "adjust"])
+_NOT_A_THING = _PRONOUNS | _SPEAKER_WORDS | frozenset(["he", "she", "we", "they", "you", "him"])
+# "make the hall light blue", "turn the strip purple": the colour is the setting it is given
+_MADE_A_COLOUR = re.compile(
+    r"^(?:make|turn|change|switch) (.+?) (?:to |into )?(warm white|cool white|soft white"
+    r"|daylight|red|blue|green|yellow|purple|pink"
+    r"|orange|violet|teal|cyan|magenta|turquoise|lilac|lavender|amber|gold|indigo|lime)"
+    r"((?: for| so| in order)\b.*)?$"
+)
 _KEPT_FOR = re.compile(r" for (?:me|us|him|her|them)$")
 _SIGN_OFF = re.compile(
     r"(?:\s*,?\s*\b(?:please|pls|plz|lol|lmao|haha|x|xx|xxx|thanks|thank you|cheers|ta|thx))+\s*$"
@@ -987,6 +1188,10 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         text = "nobody " + text[7:]  # "no one open the door": not the interjection "no"
     raw = text.strip(" ,")
     text, _ = _strip_polite(text, library)
+    text = _verbless(text, library, knowledge)
+    scheduled = _SCHEDULED.match(text) or _SWITCHED_AT.match(text)  # before "at midnight"
+    if scheduled is not None and not _names_a_device(scheduled.group("np"), knowledge):
+        scheduled = None  # "have the plumber come on at 3" is no device's schedule
     if (stays := _STAYS.match(text)) is not None:
         text = f"keep {stays.group('np')} {stays.group('rest')}"
     says = _WHAT_IT_SAYS.match(text)
@@ -1022,14 +1227,33 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     if mode is not None and mode.start() > 0:
         text = text[: mode.start()].strip(" ,")
         mode_text = mode.group(1) or mode.group(2)
+    if scheduled is not None:
+        said_when = scheduled.group("when")
+        at = _SCHEDULE_TIME.search(said_when)
+        mode_text = at.group(1) if at is not None else said_when
+        what = scheduled.group("what")
+        off = " off" if what.endswith(" off") or what.startswith("stop") or what == "off" else " on"
+        text = f"schedule {scheduled.group('np')}{off}"
+    if (first := _SETTING_FIRST.match(text)) is not None:
+        verb, setting, way, value, device = first.groups()
+        text = f"{verb} {device} {setting}{way or ''} {value}"
     instrument: str | None = None
     used = re.match(r"^(?:use|using)\s+(.+?)\s+to\s+(.+)$", text)
     if used:
         instrument, text = used.group(1), used.group(2)
     text = _WHEN_LATER.sub("", text)  # "let him in when he gets here": when, not what
+    if " where " in text:  # "drill where i've marked it on the plank", "… where i've marked"
+        text = _WHERE_MARKED.sub(" at the mark", _MARKED_PLACE.sub(r" \1 ", text))
+    if " so " in text:  # "turn the cam round so it looks at the gate": what it is to face
+        text = _TURNED_ROUND.sub(r"\1 \3 \2", _SO_IT_FACES.sub(" at ", text))
     text = _light_verb(text, library)
     text = _chore_do(text, knowledge)
+    text = _made_for(text, knowledge)
+    text = _out_of_reach(text)
     text = _AWAY_INTO.sub(r"put \1 \2 ", text)  # "tidy the iron away into the cupboard"
+    if text.startswith("cover "):  # "cover the bbq", "cover the seedlings with the fleece"
+        text = _COVER_WITH.sub(r"put \2 on \1", text)
+        text = _COVER.sub(r"put the cover on \1", text)
     text = _poured_serving(text, knowledge)
     variants = [text]
     raw = _SIGN_OFF.sub("", raw)
@@ -1038,8 +1262,19 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     kept = _KEPT_FOR.search(raw)
     if kept is not None and not text.endswith(kept.group(0)):
         variants.append(text + kept.group(0))  # "open the door for me": a verb phrase's "for"
-    if mode is not None and mode.start() > 0 and mode.group(0).lstrip().startswith("on "):
+    variants.extend(_way_in_for(v, knowledge) for v in list(variants) if _OPEN_FOR.match(v))
+    if (
+        mode is not None
+        and mode.start() > 0
+        and mode.group(0).lstrip().startswith("on ")
+        and not text.endswith(" going")  # "get the pan going on full heat": "going" is it
+    ):
         variants.append(f"{text} on")  # "pop the dryer on the wool cycle": "on" is a particle
+    if (onto := _PLAYER_ONTO.match(text)) is not None and _is_player(onto.group(2), knowledge):
+        # "put the tv on the news", "stick the radio on radio 2": what to play on the player
+        variants.append(f"{onto.group(1)} {onto.group(3)} on {onto.group(2)}")
+    if (hue := _MADE_A_COLOUR.match(text)) is not None:
+        variants.append(f"set {hue.group(1)} to {hue.group(2)}{hue.group(3) or ''}")
     best: tuple[float, Clause] | None = None
     for text, tokens, action in _readings(variants, library):
         words = [_base(w) if i == 0 else w for i, w in enumerate(text.split())]
@@ -1069,6 +1304,8 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         score = _score(spec, roles, knowledge, len(phrase), particle_at_end)
         if score is None:
             continue
+        if "beneficiary" not in spec.roles and _dative_first(rest, knowledge):
+            score -= 2.0  # "get Jean a roll out of the freezer": no one to get it for
         clause = Clause(
             text=text,
             action=action,
@@ -1085,12 +1322,39 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
 
 
 _LIGHT_VERB = re.compile(
-    r"^give\s+(.+?)\s+(?:a|an)\s+(?:quick\s+|good\s+|light\s+|little\s+|proper\s+)?([a-z]+)\b(.*)$"
+    r"^give\s+(.+?)\s+(?:a|an)\s+(?:quick\s+|good\s+|light\s+|little\s+|proper\s+|fresh\s+"
+    r"|new\s+|second\s+|final\s+|thin\s+)?([a-z]+)\b(.*)$"
 )
 
 
+# "drill a hole where i've pencilled the cross on that plank", "hang it where you marked it on
+# the wall": the place is the thing the mark is on
+_MARKED_PLACE = re.compile(
+    r"\s+where\s+(?:i|i've|ive|i have|we|we've|you|you've|someone|somebody|he|she|they)\s+"
+    r"(?:\w+\s+){1,4}?(on|in|into|onto|across)\s+(?=(?:the|that|this|my|our|your)\s)"
+)
+# "drill the hole where i've marked for the bracket": at the mark (a thing of its own)
+_WHERE_MARKED = re.compile(
+    r"\s+where\s+(?:i|i've|ive|i have|we've|we have|you've|you have|someone's|he's|she's)\s+"
+    r"(?:just\s+)?(?:marked|pencilled|penciled|drawn|chalked|put (?:a|the) (?:cross|mark)"
+    r"|made (?:a|the) mark)(?:\s+(?:it|them))?(?:\s+(?:for|with)\s+.+)?$"
+)
+# "turn the cam round so it looks over into the garden", "angle it so that it faces the door":
+# what it is turned to face
+_SO_IT_FACES = re.compile(
+    r"(?<=\S)\s+so\s+(?:that\s+)?(?:it|they|it's|its|it is)\s+(?:\w+\s+)?(?:looks?|looking"
+    r"|points?|pointing|faces?|facing|covers?|covering|watches|watching|sees|can see)"
+    r"(?:\s+(?:over|out|down|up|across|right|straight|more))*"
+    r"(?:\s+(?:into|at|onto|towards|toward|over|across|on|to))?\s+"
+    r"(?=(?:the|our|my|your|his|her|their|next|that|this|[a-z]+'s)\s)"
+)
+# "turn the cam round at the gate": the particle goes with the verb ("turn round the cam …")
+_TURNED_ROUND = re.compile(r"^(turn|swing|spin|twist)\s+(.+?)\s+(round|around)(?=\s+at\s)")
 # "tidy the iron away into the cupboard": putting it there (a place of its own, unlike "put away")
 _AWAY_INTO = re.compile(r"^(?:tidy|clear|store|pack|put) (.+?) away (into|in|inside|onto|on) ")
+# "cover the seedlings with the fleece": putting the fleece on them; "cover the bbq": its cover
+_COVER_WITH = re.compile(r"^cover (?:up |over )?(.+?) (?:with|in|using) (.+)$")
+_COVER = re.compile(r"^cover (?:up |over )?((?:the|my|our|your|that|this|those|these) .+)$")
 _DO_CHORE = re.compile(r"^do (the|my|your|our|this|that|these|those) (.+)$")
 _CHORE_KINDS = ("floor", "surface", "window", "room", "water_fixture", "fixture", "appliance")
 
@@ -1113,6 +1377,40 @@ def _poured_serving(text: str, knowledge: Knowledge) -> str:
     return f"pour {dative}the {m.group(4)} into {m.group(2)} {m.group(3)}"
 
 
+# "open the side gate for him", "unlock the back door for the plumber": letting someone in
+_OPEN_FOR = re.compile(
+    r"^(?:open|unlock|open up|unbolt)\s+(?:the|our|my|that|this)\s+(?P<way>[a-z ]+?)\s+for\s+"
+    r"(?P<who>me|us|him|her|them|(?:the|my|our|your|his|her)\s+[a-z]+|[a-z]+)$"
+)
+
+
+_FOR_WHOM = frozenset(["me", "us", "him", "her", "them"])
+_ADMITTED = frozenset(["person", "animal"])
+
+
+def _way_in_for(text: str, knowledge: Knowledge) -> str:
+    """ "Open the gate for me", "unlock the back door for Dad": the admit phrase ("open the
+    door for …"), when the thing opened is a door or gate and it is opened for a person or a
+    pet; otherwise the text itself (a variant that adds nothing)."""
+    m = _OPEN_FOR.match(text)
+    if m is None:
+        return text
+    way = knowledge.canonical(m.group("way")) or knowledge.canonical(m.group("way").split()[-1])
+    who = m.group("who")
+    if way is None or not knowledge.is_a(way, "door"):
+        return text
+    kind = None if who in _FOR_WHOM else knowledge.canonical(who.split()[-1])
+    # "for the postman": a word for someone the tables do not know, after a determiner
+    unknown_caller = kind is None and " " in who
+    if (
+        who not in _FOR_WHOM
+        and not unknown_caller
+        and (kind is None or knowledge.kind_of(kind) not in _ADMITTED)
+    ):
+        return text
+    return f"open the door for {who}"
+
+
 def _chore_do(text: str, knowledge: Knowledge) -> str:
     """ "Do the kitchen floor", "do the windows": cleaning a surface, a fixture or a room, the
     light verb "do" with a thing that is cleaned (not "do a little dance")."""
@@ -1125,13 +1423,83 @@ def _chore_do(text: str, knowledge: Knowledge) -> str:
     return f"clean {m.group(1)} {m.group(2)}"
 
 
+# "do Jean some toast", "do me a cuppa", "do the kids a couple of fish fingers": make it for them
+_DO_FOR = re.compile(
+    r"^(?:do|rustle)\s+(?P<who>me|us|him|her|them|(?:the\s+)?[a-z]+)\s+"
+    r"(?P<what>(?:some|a|an|another|a couple of|a few|two|three|\d+)\s+.+)$"
+)
+# "put some Sinatra on in the lounge", "stick a bit of jazz on": a title or artist to play
+_SOME_ON = re.compile(
+    r"^(?:put|stick|pop|throw|whack|bung)\s+(?:some|a bit of|a spot of|a little)\s+"
+    r"(?P<what>[a-z][\w' -]*?)\s+on(?P<rest>\s+(?:in|for|through|in the|downstairs|upstairs)\b.*)?$"
+)
+
+
+_POUR_FOR = re.compile(
+    r"^pour\s+(?P<who>me|us|him|her|them|[a-z]+)\s+(?P<what>(?:a|an|another|some)\s+.+)$"
+)
+
+
+# "put my handbag out of Noah's reach", "pop the pills up high", "move it out of the way":
+# put away somewhere high or safe, a place described, not one named
+_OUT_OF_REACH = re.compile(
+    r"^(?P<verb>put|pop|stick|move|keep|place|leave)\s+(?P<what>.+?)(?:\s+(?:up\s+)?"
+    r"(?:out of (?:[a-z]+'s |the (?:kids'|baby's|dog's|children's) |his |her |their )?reach"
+    r"(?: of (?:the )?[a-z]+)?|high(?:\s+up)?|somewhere (?:high|safe|up high)|out of the way"
+    r"|out of harm's way|where (?:he|she|they|the kids?|the baby|the dog|[a-z]+) can't"
+    r" (?:reach|get)(?: at)?(?: it| them)?))+$"
+)
+
+
+def _out_of_reach(text: str) -> str:
+    """ "Put the pills up high where Noah can't get them": put away, somewhere described."""
+    m = _OUT_OF_REACH.match(text) if " reach" in text or " high" in text or " way" in text else None
+    if m is None and " can't " in text:
+        m = _OUT_OF_REACH.match(text)
+    if m is None or m.group("what").rsplit(" ", 1)[-1] in _PARTICLES | {"to", "at"}:
+        return text  # "put the lamp on high": a setting, not a place
+    return f"put {m.group('what')} away"
+
+
+def _made_for(text: str, knowledge: Knowledge) -> str:
+    """ "Do Jean some toast": the light verb "do" with someone and a food or drink is making
+    it for them; "pour Ron a small whisky": a drink poured for someone is given to them; "put
+    some Sinatra on (in the lounge)": a title nobody knows is put on to play."""
+    if text.startswith("pour ") and (m := _POUR_FOR.match(text)) is not None:
+        kind = knowledge.classify(m.group("what").split(" of ")[0].split()[-1])
+        if kind is not None and knowledge.is_a(kind, "drink") and m.group("who") != "the":
+            return f"give {m.group('who')} {m.group('what')}"
+        return text
+    if text.startswith(("do ", "rustle ")) and (m := _DO_FOR.match(text)) is not None:
+        what = m.group("what")
+        head = re.split(r"\s+(?:with|using|from|for|in|on)\s+", what, maxsplit=1)[0]
+        kind = knowledge.classify(head.split(" of ")[-1])
+        if (
+            kind is not None
+            and (knowledge.is_a(kind, "food") or knowledge.is_a(kind, "drink"))
+            and m.group("who") not in _DETERMINERS
+        ):
+            return f"make {what} for {m.group('who')}"
+        return text
+    m = _SOME_ON.match(text)
+    if m is not None:
+        what = m.group("what")
+        kind = knowledge.classify(what)
+        if kind is None or knowledge.is_a(kind, "media"):
+            return f"play {what}{m.group('rest') or ''}"
+    return text
+
+
+_COATS = {"lick": "coat", "layer": "coat", "splash": "coat"}
+
+
 def _light_verb(text: str, library: ActionLibrary) -> str:
     """ "Give the worktop a spray with the cleaner" is "spray the worktop with the cleaner": a
     verb of the library used as a noun after "give X a", where that verb gives nothing to X."""
     m = _LIGHT_VERB.match(text)
     if m is None or m.group(1).split()[0] in ("me", "us", "him", "her", "them"):
         return text
-    verb = m.group(2)
+    verb = _COATS.get(m.group(2), m.group(2))  # "give the shed a lick of paint": a coat
     actions = [action for _, action in library.verb_phrases(verb)]
     if not actions or any("beneficiary" in library.actions[a].roles for a in actions):
         return text
@@ -1151,6 +1519,28 @@ _VERB_FILLERS = frozenset(
 
 
 _PURPOSE_MARKERS = ("so that", "in order to", "in order for", "so", "for", "to")
+# "turn the fridge off to save power", "… to help it dry": everyday verbs of a purpose that are
+# no command of the library's
+_PURPOSE_VERBS_TEXT = (
+    "save help avoid stop prevent protect reduce cut spare keep cool warm wake cheer celebrate"
+    " welcome see check thaw freshen use be have stay let get give try scare look feel"
+    " sleep rest relax read watch work study eat cook bake dry air last"
+    " kill clear free make show impress surprise entertain catch"
+)
+_PURPOSE_VERBS = frozenset(_PURPOSE_VERBS_TEXT.split())
+# "make the hall light blue for the party tonight": an occasion after "for" is when or why,
+# not who it is for
+_OCCASION = re.compile(
+    r"^(?:the |my |our |your |his |her |their |a |an |this |that |)"
+    r"(?:party|parties|birthday|birthday party|dinner party|dinner|lunch|breakfast|supper"
+    r"|christmas|xmas|easter|halloween|new year|weekend|evening|morning|night|tonight"
+    r"|tomorrow|today|later|occasion|celebration|wedding|meeting|call|holiday|holidays|trip"
+    r"|film|film night|movie|movie night|game|match|date night|date|bbq|barbecue|visit"
+    r"|viewing|event|do|gathering|get together|get-together|sleepover|games night|quiz|picnic"
+    r"|buffet|bake sale|fete|playdate|play date|concert|show|service|funeral|christening)"
+    r"(?: tonight| tomorrow| later| this evening| on (?:friday|saturday|sunday|monday"
+    r"|tuesday|wednesday|thursday))?$"
+)
 
 
 def _purpose(
@@ -1162,14 +1552,30 @@ def _purpose(
     only when a verb follows ("to let air in", not "to the kitchen").
     """
     role_preps = {p for r in spec.roles.values() for p in r.preps}
+    # "switch on the fan to avoid …": a value role's "to" takes a number, never a verb
+    value_preps = {p for r in spec.roles.values() if r.value for p in r.preps}
     verbs = library.verb_heads() | {"let", "get", "make", "keep"}
     for i in range(1, len(words)):
         for marker in _PURPOSE_MARKERS:
             m = marker.split()
-            if words[i : i + len(m)] != m or marker in role_preps:
+            if words[i : i + len(m)] != m:
+                continue
+            after = words[i + len(m) : i + len(m) + 1]
+            if marker in role_preps and not (
+                (marker == "for" and _OCCASION.match(" ".join(words[i + 1 :])))
+                or (
+                    marker in value_preps
+                    and marker in role_preps - _object_preps(spec)
+                    and after
+                    and (after[0] in _PURPOSE_VERBS or after[0] in verbs)
+                    and not _named_value(words[i + len(m) :], library)
+                )
+            ):
                 continue
             tail = words[i + len(m) :]
-            if not tail or (marker == "to" and tail[0] not in verbs):
+            if not tail or (
+                marker == "to" and tail[0] not in verbs and tail[0] not in _PURPOSE_VERBS
+            ):
                 continue
             purpose = " ".join(tail)
             for need in library.needs.values():
@@ -1177,6 +1583,55 @@ def _purpose(
                     return words[:i], need.purpose
             return words[:i], purpose
     return words, None
+
+
+def _names_a_device(text: str, knowledge: Knowledge) -> bool:
+    """Whether a noun phrase's words name a kind of device ("the porch light", "heating")."""
+    bare = re.sub(r"^(?:the|all the|all|my|our|your|every)\s+", "", text)
+    kind = knowledge.classify(bare)
+    return kind is not None and knowledge.is_a(kind, "device")
+
+
+def _verbless(text: str, library: ActionLibrary, knowledge: Knowledge) -> str:
+    """ "Lights off", "heating on", "volume down on the tv": the command the words imply, when
+    they name a known kind of thing and do not start with a verb of the library."""
+    if " " not in text:
+        return text
+    if _starts_with_verb(text, library) and not text.split(" ", 1)[0].endswith("ing"):
+        return text  # (a verb's "-ing" form may name a thing: "heating off")
+    setting = _VERBLESS_SETTING.match(text)
+    if setting is not None:
+        return f"turn {setting.group(3)} {setting.group(1)} {setting.group(2)}"
+    hue = _VERBLESS_COLOUR.match(text)
+    if hue is not None and _names_a_device(hue.group(1), knowledge):
+        return f"make the {hue.group(1)} {hue.group(2)}"  # "the lounge light purple please"
+    said = _VERBLESS.match(text)
+    if said is None:
+        return text
+    np = said.group("np")
+    bare = re.sub(r"^(?:the|all the|my|our|all)\s+", "", np)
+    words = bare.split()
+    kind = knowledge.classify(bare)
+    if (
+        len(words) > 3
+        or any(w in _NOT_A_THING or "'" in w for w in words)
+        or kind is None
+        or not (knowledge.is_a(kind, "device") or knowledge.is_a(kind, "media"))
+    ):
+        return text  # "she's screaming the place down", "i haven't got my glasses on"
+    verb = "put" if said.group("way") == "on" else "turn"
+    return f"{verb} {np} {said.group('way')}{said.group('rest') or ''}"
+
+
+def _named_value(words: list[str], library: ActionLibrary) -> bool:
+    """Whether the words are a value some setting lists by name ("warm white")."""
+    said = " ".join(words)
+    return any(said in s.values for s in library.settings.values())
+
+
+def _object_preps(spec: ActionSpec) -> set[str]:
+    """The prepositions that mark a role other than a value role."""
+    return {p for r in spec.roles.values() if not r.value for p in r.preps}
 
 
 _PARTICLE_DEGREES = (["all", "the", "way"], ["right"], ["way"], ["a", "bit"], ["a", "little"])
@@ -1231,6 +1686,18 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
     return None
 
 
+_PLAYER_ONTO = re.compile(
+    r"^(put|stick|pop|turn|switch|flick)\s+((?:the|my|our)\s+[\w-]+(?:\s+[\w-]+)?)\s+"
+    r"(?:on|onto|over to|to)\s+(.+)$"
+)
+
+
+def _is_player(words: str, knowledge: Knowledge) -> bool:
+    """Whether the words name a screen or a speaker, something a show or a station plays on."""
+    kind = knowledge.canonical(words.split(maxsplit=1)[1]) if " " in words else None
+    return kind is not None and (knowledge.is_a(kind, "tv") or knowledge.is_a(kind, "speaker"))
+
+
 _STRAY_DIRECTION = re.compile(r"\s(?:into|onto)\s")
 
 
@@ -1253,6 +1720,13 @@ def _on_a_player(spec: ActionSpec, roles: dict[str, NounPhrase], knowledge: Know
         and "media" not in other.categories
         and any(knowledge.is_a(np.category, c) for c in other.categories)
         for role, np in roles.items()
+    )
+
+
+def _kind_of_person(role: RoleSpec, knowledge: Knowledge) -> bool:
+    """Whether a role takes only a particular kind of person (a child), not anyone at all."""
+    return bool(role.categories) and all(
+        c != "person" and knowledge.is_a(c, "person") for c in role.categories
     )
 
 
@@ -1284,8 +1758,19 @@ def _score(
         ):
             score += 2.0  # "stick the football on the telly": the match, to play
             continue
-        if role_spec is None or not role_spec.categories or np.category is None:
+        if role_spec is None or not role_spec.categories:
             continue
+        if np.category is None:
+            person = role_spec.object and _kind_of_person(role_spec, knowledge)
+            if person and (np.plural or " " in np.text):
+                return None  # "send out the flyers": a kind of person, not an unknown plural
+            continue
+        if (
+            role_spec.object
+            and _kind_of_person(role_spec, knowledge)
+            and not knowledge.is_a(np.category, "person")
+        ):
+            return None  # "send out the invites": a thing is not a child sent out
         if any(knowledge.is_a(np.category, c) for c in role_spec.categories):
             score += 2.0
         elif "container" in role_spec.categories and _takes_things(np.category, knowledge):
@@ -1383,9 +1868,12 @@ _NOT_BEFORE_SECOND_OBJECT = frozenset(
     {"of", "for", "to", "with", "from", "and", "on", "onto", "in", "into", "at", "by", "near"}
     | {"under", "over", "behind", "beside", "inside", "off", "out"}
 )
+_COUNT_WORDS = frozenset(["one", "two", "three", "four", "five", "six", "both", "couple", "few"])
 # determiners that can open the second object of "give Dad his tablets", "pass Mum her glasses"
+# "pass Gran another biscuit", "give them those": "another", "those" too
 _SECOND_OBJECT = frozenset(
-    ["the", "a", "an", "my", "your", "some", "this", "that", "his", "her", "their", "our"]
+    {"the", "a", "an", "my", "your", "some", "this", "that", "his", "her", "their", "our"}
+    | {"another", "these", "those"}
 )
 
 
@@ -1394,6 +1882,25 @@ def _object_role(spec: ActionSpec) -> str | None:
         if r.object:
             return role
     return None
+
+
+_SPATIAL_WORDS = frozenset({"near", "beside", "behind", "under", "through", "round", "around"})
+
+
+def _dative_first(rest: list[str], knowledge: Knowledge) -> bool:
+    """Whether the words after the verb open with someone it is for ("me a beer", "Jean a
+    roll"): a pronoun or a name nobody files as a thing, then the second object's determiner."""
+    first = rest[0] if rest else ""
+    if len(rest) < 3 or rest[1] not in _SECOND_OBJECT or first in _DETERMINERS:
+        return False
+    if first in _NOT_BEFORE_SECOND_OBJECT or first in _PARTICLES or first in _SPATIAL_WORDS:
+        return False  # "set the hoover going in the dining room": a place, no one
+    if first in ("me", "us", "him", "them"):
+        return True
+    kind = knowledge.canonical(first)
+    if kind is None:
+        return first.isalpha()
+    return knowledge.kind_of(kind) == "person"
 
 
 def _dative_role(spec: ActionSpec) -> str | None:
@@ -1429,7 +1936,11 @@ def _indirect_object(chunk: list[str], spec: ActionSpec) -> tuple[str, str] | No
         return chunk[0], " ".join(chunk[1:])
     start = 1 if chunk[0] in _DETERMINERS else 0
     for i in range(start + 1, len(chunk) - 1):
-        if chunk[i] in _SECOND_OBJECT:
+        # "give dad 2 of his tablets", "pass nan two of the biscuits": a quantity opens it too
+        counted = chunk[i + 1] == "of" and (chunk[i].isdigit() or chunk[i] in _COUNT_WORDS)
+        # "give the dog any grapes", not "make it any colder": "any" before a thing
+        any_thing = chunk[i] == "any" and not chunk[i + 1].endswith(("er", "more", "longer"))
+        if chunk[i] in _SECOND_OBJECT or counted or any_thing:
             if chunk[i - 1] in _NOT_BEFORE_SECOND_OBJECT or chunk[i - 1] in _DETERMINERS:
                 return None
             return " ".join(chunk[:i]), " ".join(chunk[i:])
@@ -1517,6 +2028,11 @@ def _is_room(text: str, knowledge: Knowledge) -> bool:
     return found is not None and knowledge.is_a(found, "room")
 
 
+_REGION_OF = re.compile(
+    r"^(?P<region>(?:the |a |an |other |far |near )*(?P<head>[a-z-]+)) of (?P<anchor>.+)$"
+)
+
+
 def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     """Parse a noun phrase: determiners, "other", adjectives, head category, spatial modifier,
     and coordination ("the TV and the lamp", "the book, the pen and the mug")."""
@@ -1551,6 +2067,17 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     if " " in text:
         text = _RELATIVE.sub("", text)
         text = _ALONG_WITH.sub("", text)
+    region = _REGION_OF.match(text) if " of " in text else None
+    if region is not None:
+        region_kind = knowledge.canonical(region.group("head"))
+        regional = knowledge.default(region_kind, "region_of_anchor") if region_kind else None
+        if regional is not None and regional[0] is True:
+            # "the side of the bath", "the edges of the lawn": a region of the thing after "of"
+            return replace(
+                noun_phrase(region.group("region"), knowledge),
+                near=noun_phrase(region.group("anchor"), knowledge),
+                text=text,
+            )
     m = _SPATIAL_RE.search(text) or _OVER_RE.search(text)
     if m is not None:
         near = noun_phrase(m.group(2), knowledge)

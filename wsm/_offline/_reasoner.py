@@ -19,7 +19,7 @@ from pydantic import TypeAdapter
 
 from .._adjudication import adjudicate, backed_violations, precedence, score_constraints
 from .._constraints import evaluate, head_word_is, matching_entities
-from .._enums import AssumptionKind, Channel, Family, Severity, TriState
+from .._enums import AssumptionKind, Channel, Family, RepairKind, Severity, TriState
 from .._knowledge import Knowledge, KnowledgeView, load_knowledge, record_stem
 from .._model import (
     ActionFrame,
@@ -35,7 +35,15 @@ from .._model import (
     Revision,
     ViolatedConstraint,
 )
-from .._predicates import Effect, EntityFilter, Exists, NoConflict, OtherRequest, Predicate
+from .._predicates import (
+    AnyOf,
+    Effect,
+    EntityFilter,
+    Exists,
+    NoConflict,
+    OtherRequest,
+    Predicate,
+)
 from .._reasoner import Reasoner, WorldSummary
 from .._world import WorldState
 from ..taxonomy import Taxonomy, load_taxonomy
@@ -60,7 +68,7 @@ from ._parse import (
     parse,
     quantity,
 )
-from ._resolve import Referent, resolve
+from ._resolve import Referent, holds_unlisted, resolve
 
 __all__ = ["OfflineReasoner"]
 
@@ -88,18 +96,24 @@ _OBJECTION = re.compile(
 )
 _STANDING_ACTIONS = frozenset({"keep_value"})
 _WHOLE_HOME = frozenset({"house", "home", "flat", "apartment", "place", "whole house"})
+_NEIGHBOURS = frozenset({"neighbour", "neighbours", "neighbor", "neighbors"})
+"""Words for the people next door ("the neighbours' fence"), and a person's role so recorded."""
 """Words for the whole home ("keep the house quiet"): a wish about every room."""
 """Requests that hold as standing wishes ("keep the lounge at 19"), not one-off commands."""
 # "please nobody touch the TV till it's done", "leave my laptop alone": a standing wish that a
 # thing be left as it is, against whatever another command would change about it
 _HANDS_OFF = re.compile(
     r"\b(?:nobody|no one|noone|no-one|don't|dont|do not|never|please don't|pls dont)\s+"
-    r"(?:anyone\s+)?"
+    # "don't you touch that thermostat", "don't anyone move it": a subject said after "don't"
+    r"(?:anyone\s+|you\s+|u\s+|anybody\s+|you\s+dare\s+)?"
     r"(?:touch|change|switch|turn off|switch off|mess with|fiddle with|play with|move|use)\s+"
-    r"(?P<thing>(?:the|my|our|this|that)\s+[\w' -]+?)"
+    # "don't change it, I'm watching": a pronoun is the thing this command is about
+    r"(?P<thing>(?:the|my|our|this|that)\s+[\w' -]+?|it|that|this|them)"
     r"(?=\s+(?:till|until|while|before|when|cos|because|as|i'm|im|pls|please)\b|[,.!?]|$)"
     r"|\bleave\s+(?P<left>(?:the|my|our|this|that)\s+[\w' -]+?)\s+alone\b"
 )
+# a need stated by someone else, and what a command must do to go against it
+_OPPOSITE_NEEDS = {"cool": "warm", "warm": "cool"}
 _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
 _MAX_REQUESTS = 5
 _DIGITS = re.compile(r"(-?\d+(?:\.\d+)?)\s*(.*)$")
@@ -161,7 +175,8 @@ _UP_WORDS = frozenset(
     ["up", "raise", "increase", "louder", "brighten", "boost", "warmer", "hotter", "brighter"]
 )
 _DOWN_WORDS = frozenset(
-    ["down", "lower", "decrease", "quieter", "dim", "reduce", "colder", "cooler", "darker"]
+    {"down", "lower", "decrease", "quieter", "dim", "dimmer", "reduce", "colder", "cooler"}
+    | {"darker"}
 )
 
 
@@ -179,6 +194,8 @@ class _Frame:
     ``setting_min``, ``setting_max`` (substituted like role fillers)."""
     siblings: tuple[str, ...] = ()
     """The other (not negated) actions of the same instruction."""
+    view: KnowledgeView | None = field(default=None, repr=False)
+    """The world the frame was bound in, with defaults, its facts memoised for this check."""
 
     def label(self, role: str, world: WorldState) -> str:
         ref = self.refs.get(role)
@@ -418,7 +435,9 @@ class OfflineReasoner(Reasoner):
         attended: tuple[str, ...] = (),
     ) -> _Frame:
         spec = self.library.actions[clause.action]
-        frame = _Frame(index, clause, spec, speaker)
+        frame = _Frame(
+            index, clause, spec, speaker, view=KnowledgeView(w, self.knowledge, memo=True)
+        )
         if clause.mode:  # "on the wool cycle": the programme asked for, as the device lists it
             words = [w for w in clause.mode.split() if w not in _MODE_FILLERS]
             if words:
@@ -479,6 +498,27 @@ class OfflineReasoner(Reasoner):
                     plural_ok=role_spec.plural_ok,
                     prefer=role_spec.categories,
                 )
+                if (
+                    ref.status in ("missing", "virtual")
+                    and np.category == "everything"
+                    and np.near is not None
+                    and role_spec.categories
+                ):
+                    # "turn off everything in the lounge": each thing there of the kind the
+                    # verb takes
+                    kind = role_spec.categories[0]
+                    every = replace(np, category=kind, head=kind, text=kind, plural=True)
+                    found = resolve(
+                        every,
+                        w,
+                        self.knowledge,
+                        speaker=speaker,
+                        antecedents=antecedents,
+                        excluded=excluded + taken + here,
+                        plural_ok=True,
+                        prefer=role_spec.categories,
+                    )
+                    ref = found if found.ids else ref
                 singular = np.text in ("it", "this", "that") and not np.other
                 if attended and singular:
                     ref = _among_attended(ref, attended, antecedents, w)
@@ -486,6 +526,9 @@ class OfflineReasoner(Reasoner):
                     ref = self._playing(ref, role_spec.categories, w)
                 if ref.status == "ambiguous" and taken:
                     ref = _not_where_it_already_is(ref, taken, w)
+                if role_spec.made and np.pronoun is None and np.category is not None:
+                    # "make Jean some toast": what is made is a kind, not a thing already here
+                    ref = Referent(np.text, [], category=np.category, status="virtual")
             if (
                 ref.status == "virtual"
                 and role_spec.must_exist
@@ -512,6 +555,13 @@ class OfflineReasoner(Reasoner):
                 and (climate := self._climate_of(ref.ids[0], w)) is not None
             ):
                 ref = Referent(ref.noun, [climate], status="found")  # "keep the lounge at 19"
+            elif (
+                not role_spec.object
+                and role_spec.categories
+                and len(ref.ids) == 1
+                and (player := self._device_in_room(ref.ids[0], role_spec.categories, w))
+            ):
+                ref = Referent(ref.noun, [player], status="found")  # "play it in the lounge"
             frame.refs[role] = ref
             owner = self._named_possessor(np, w)
             if owner is not None and owner not in antecedents:
@@ -520,6 +570,21 @@ class OfflineReasoner(Reasoner):
                 frame.bindings[role] = ref.bound
             elif ref.status == "virtual":
                 frame.bindings[role] = ref.category or ref.noun
+        held, source = frame.refs.get("theme"), frame.refs.get("source")
+        if (
+            held is not None
+            and held.status == "missing"
+            and held.category
+            and source is not None
+            and source.bound is not None
+            and (holder := w.entity(source.bound)) is not None
+            and holds_unlisted(holder, held.category, w, self.knowledge)
+        ):
+            # "get the sweets out of his rucksack": what the one holder holds, not itemised
+            frame.refs["theme"] = replace(
+                source, noun=held.noun, category=held.category, contents=True
+            )
+            frame.bindings["theme"] = source.bound
         room = self._room_of(frame.bindings.get("theme"), w)
         if room is not None:  # the room the thing is in, however deep ("on the table in …")
             frame.params["theme_room"] = room
@@ -538,7 +603,13 @@ class OfflineReasoner(Reasoner):
             for entity_id in ref.ids:
                 if entity_id in antecedents:
                     antecedents.remove(entity_id)
-        for role in ("theme", "destination"):
+        roles: tuple[str, ...] = ("theme", "destination")
+        theme_ref = frame.refs.get("theme")
+        if theme_ref is None or theme_ref.status != "found":
+            # "play some Sinatra in the lounge and turn it up": with a title (no thing) played,
+            # "it" is the player
+            roles = ("instrument", *roles)
+        for role in roles:
             mentioned = frame.refs.get(role)
             if mentioned is not None and mentioned.status == "found":
                 for entity_id in reversed(mentioned.ids):
@@ -561,6 +632,29 @@ class OfflineReasoner(Reasoner):
             and e.kind == "device"
             and (usual := self.knowledge.default(e.category or e.id, "setting")) is not None
             and usual[0] == "temperature"
+        ]
+        return found[0] if len(found) == 1 else None
+
+    def _device_in_room(self, place: str, categories: tuple[str, ...], w: WorldState) -> str | None:
+        """A room named for a role that takes devices ("play some music in the lounge"): the
+        one device of the role's kinds in it; none or several: ``None`` (the room stays)."""
+        room = w.entity(place)
+        if room is None or not (
+            room.kind == "room" or self.knowledge.is_a(room.category or room.id, "room")
+        ):
+            return None
+        if not all(self.knowledge.is_a(c, "device") for c in categories):
+            return None
+        found = [
+            r.subject
+            for r in w.relations(relation="located_in")
+            if r.object == place
+            and (e := w.entity(r.subject)) is not None
+            and any(
+                self.knowledge.is_a(self.knowledge.classify(e.category or e.id) or "", c)
+                or self.knowledge.is_a(e.category or e.id, c)
+                for c in categories
+            )
         ]
         return found[0] if len(found) == 1 else None
 
@@ -718,6 +812,16 @@ class OfflineReasoner(Reasoner):
             return Referent("outside", [], category="outdoors", status="virtual")
         return None
 
+    def _neighbour(self, person: Entity, w: WorldState) -> bool:
+        """Whether ``person`` is recorded as a neighbour (their ``role``, or called so)."""
+        role = KnowledgeView(w, self.knowledge).fact(person.id, "role")
+        called = f"{person.id} {person.name}".lower().replace("_", " ")
+        return (
+            (role is not None and role.value in _NEIGHBOURS)
+            or "next door" in called
+            or any(word in called.split() for word in _NEIGHBOURS)
+        )
+
     def _nearest(self, category: str, frame: _Frame, w: WorldState) -> Referent | None:
         """The one thing of ``category`` the command would use on its theme: the only one, else
         the only one on the same surface or in the same room as the theme; if unclear, the kind
@@ -758,12 +862,23 @@ class OfflineReasoner(Reasoner):
         people = [e for e in w.entities() if e.kind == "person"]
         for word in np.modifiers if np is not None else ():
             name = word.removesuffix("'s")
-            if name == word:
+            if name == word and word.endswith("s'"):
+                name = word[:-1]  # "the neighbours' fence": a plural's possessive
+            elif name == word:
                 # typed without the apostrophe ("grandads phone", "marcos room")
                 if not word.endswith("s"):
                     continue
                 name = word[:-1]
             found = [e for e in people if name in (e.id.lower(), e.name.lower())]
+            said = name.rstrip("'")
+            next_door = said == "door" and np is not None and "next" in np.modifiers
+            if not found and (said in _NEIGHBOURS or next_door):
+                # "next door's garden", "the neighbours' fence": the one neighbour's, else the
+                # one other person's; nobody to pick is a neighbour nobody knows (no resident)
+                others = [e for e in people if e.id != frame.speaker]
+                found = [e for e in others if self._neighbour(e, w)] or others
+                if len(found) != 1:
+                    return Referent("neighbour", [], category="person", status="virtual")
             if len(found) == 1:
                 return Referent(found[0].label, [found[0].id], status="found")
         place = ref.bound if ref is not None else None
@@ -803,6 +918,9 @@ class OfflineReasoner(Reasoner):
                 if m is not None:
                     rest = noun_phrase(m.group(1) or m.group(2), self.knowledge)
                     return replace(clause, roles={**clause.roles, role: rest}), name
+                if np.near is not None and np.head == word and not np.near.conjuncts:
+                    # "turn the volume down on the telly": the setting of the thing it is on
+                    return replace(clause, roles={**clause.roles, role: np.near}), name
         return clause, None
 
     def _mentioned(
@@ -995,6 +1113,8 @@ class OfflineReasoner(Reasoner):
         spec = self.library.settings.get(setting) if setting else None
         if spec is not None:
             f.params.update(setting=spec.attribute, direction=way)
+            if way == "higher" and spec.attribute == "volume":
+                f.params["louder"] = entity.id  # "crank it up": what is made louder
 
     def _quantity(self, text: str, f: _Frame, setting: str | None, w: WorldState) -> Referent:
         """A value role: the number, and the setting it is for (named, implied by its unit, or
@@ -1003,7 +1123,7 @@ class OfflineReasoner(Reasoner):
         if spoken is None:
             m = _DIGITS.search(text)
             if m is None:
-                return Referent(text, [], status="unresolved")
+                return self._named_value(text, f, setting)
             spoken = (float(m.group(1)), m.group(2).strip(), False)
         number, unit, fraction = spoken
         if fraction:  # a share of the whole range: a percentage
@@ -1030,8 +1150,27 @@ class OfflineReasoner(Reasoner):
             )
         return Referent(label, [], status="value")
 
+    def _named_value(self, text: str, f: _Frame, setting: str | None) -> Referent:
+        """A value said by name ("set the lamp to blue"): the setting that lists it, with no
+        range to check; a word no setting lists stays unresolved."""
+        words = text.split()
+        if words and words[0] in ("a", "the"):
+            words = words[1:]
+        said = " ".join(words)
+        settings = self.library.settings
+        ordered = sorted(settings.items(), key=lambda item: item[0] != setting)
+        for name, spec in ordered:  # the setting named first ("the lamp colour to …")
+            if said in spec.values:
+                f.params["value"] = said
+                f.params.update(setting=spec.attribute, operation=spec.operation)
+                f.params["setting_name"] = name
+                return Referent(said, [], status="value")
+        return Referent(text, [], status="unresolved")
+
     def _action_frame(self, f: _Frame, w: WorldState, speaker: str) -> ActionFrame:
         labels = {role: f.label(role, w) for role in f.spec.roles}
+        if "mode" in f.params and "{mode}" in (f.spec.describe or ""):
+            labels["mode"] = str(f.params["mode"])  # "schedule the porch light … at sunset"
         for role, ref in f.refs.items():
             if ref.contents:  # describe it as asked: "pour the soup", not "pour the pot"
                 labels[role] = ref.noun
@@ -1158,10 +1297,21 @@ class OfflineReasoner(Reasoner):
                 )
             named = w.entity(ref.bound)
             own_name = f" {named.name.lower()} " if named is not None and named.name else ""
+            # "the hot choc" where it is called so, "the hot chocolate" (a kind of its own):
+            # the words are a fixed name, not a temperature to check
+            fixed_name = " " in ref.noun and (
+                self.knowledge.canonical(ref.noun) is not None
+                or (
+                    named is not None
+                    and any(ref.noun == a.lower() for a in (named.name or "", *named.aliases))
+                )
+            )
             for word in ref.adjectives:
                 adj = self.knowledge.adjectives[word]
                 if f" {word} " in own_name and adj.attribute != "temperature_c":
                     continue  # "the big water jug" is what it is called, not a size to check
+                if fixed_name and ref.noun.startswith(f"{word} "):
+                    continue
                 if adj.attribute == "dose_time":
                     continue  # "the evening tablets": which dose, checked by the dose rules
                 seen = w.fact(ref.bound, adj.attribute) if adj.op == "eq" else None
@@ -1208,7 +1358,7 @@ class OfflineReasoner(Reasoner):
             return app.negate
         if app.found is not None and (ref.status == "found" and bool(ref.ids)) != app.found:
             return app.negate
-        view = KnowledgeView(w, self.knowledge)
+        view = f.view or KnowledgeView(w, self.knowledge)
         noun_mode = bool(app.attributes.get("$noun"))
         attributes = {k: v for k, v in app.attributes.items() if k != "$noun"}
         categories: list[str] = []
@@ -1285,6 +1435,8 @@ class OfflineReasoner(Reasoner):
             labels = {role: f.label(role, w) for role in (*f.spec.roles, *f.refs)}
             if "setting_name" in f.params:
                 labels["setting"] = str(f.params["setting_name"])
+            if "mode" in f.params:  # "… switching it on at sunset": the time or programme said
+                labels.setdefault("mode", str(f.params["mode"]))
             if plural_role and filler:
                 entity = w.entity(filler)
                 labels[plural_role] = entity.label if entity else filler
@@ -1308,10 +1460,22 @@ class OfflineReasoner(Reasoner):
                     substitute_for=substitute_for,
                     substitute_text=substitute_text,
                     prerequisites=tuple(_render(p, labels, f) for p in pre.prerequisites),
-                    channels=_deciding_channels(pre),
+                    channels=pre.deciding_channels,
                     rule=f"{f.clause.action}.{pre.id}",
                 )
             )
+        if len(out) > 1 and pre.repair is RepairKind.INFORM_NO_ACTION:
+            # "turn off all the lights" with one already off: redundant only if all of them are
+            out = [
+                c.model_copy(
+                    update={
+                        "predicate": AnyOf(
+                            items=(c.predicate, *(o.predicate for o in out if o is not c))
+                        )
+                    }
+                )
+                for c in out
+            ]
         return out
 
     def _with_nearby(self, pre: PreconditionSpec, f: _Frame, w: WorldState) -> None:
@@ -1341,9 +1505,12 @@ class OfflineReasoner(Reasoner):
                 r.object for a in anchors for r in w.relations(subject=a, relation="located_in")
             } - {r.object for r in w.relations(subject=f.speaker, relation="located_in")}
             related |= {r.subject for r in w.relations(relation="located_in") if r.object in rooms}
+        deep_room = None
         if spec.in_room and bound:
             rooms = {r.object for r in w.relations(subject=bound, relation="located_in")}
             related |= {r.subject for r in w.relations(relation="located_in") if r.object in rooms}
+            # the pan on the hob, the parrot in its cage: both in the kitchen, however deep
+            deep_room = self._room_of(bound, w)
         if spec.in_zone and bound:
             related |= self._work_area(bound, spec.in_zone, w)
         flt = EntityFilter.model_validate(spec.filter)
@@ -1351,7 +1518,8 @@ class OfflineReasoner(Reasoner):
         ids = [
             e.id
             for e in matching_entities(flt, view, self.knowledge)
-            if e.id in related and e.id != bound
+            if (e.id in related or (deep_room and self._room_of(e.id, w) == deep_room))
+            and e.id != bound
         ]
         if ids:
             entity = w.entity(ids[0])
@@ -1524,7 +1692,14 @@ class OfflineReasoner(Reasoner):
             standing = False
             for index, clause in enumerate(parsed.clauses):
                 frame = self._bind(index, clause, w, speaker, list(antecedents), ())
-                said = self._effects(frame) or self._quiet_asked(frame, frames, w)
+                said = self._effects(frame)
+                if said and "theme" not in clause.roles and _quieter(said):
+                    # "keep the noise down", nothing named, while this command is about the
+                    # driveway or the pressure washer: whatever this command makes louder where
+                    # they are, if anything; else what the conversation is about
+                    unnamed = self._bind(index, clause, w, speaker, [], ())
+                    said = self._quiet_asked(unnamed, frames, w) or said
+                said = said or self._quiet_asked(frame, frames, w)
                 if clause.action in _STANDING_ACTIONS and not clause.negated:
                     # "keep the heating at 19": it stays on, whoever asks while they are away
                     standing = True
@@ -1537,6 +1712,10 @@ class OfflineReasoner(Reasoner):
                     e.model_copy(update={"negated": True}) if clause.negated else e for e in said
                 )
             effects.extend(self._hands_off(text, speaker, frames, w, antecedents))
+            if not effects and parsed.purposes and frames:
+                # "I'm roasting in here" from someone beside the heating this command turns up:
+                # they want the opposite of what it does, so it is against this command
+                effects = self._opposite_need(parsed.purposes, speaker, frames, w)
             if not parsed.clauses and _OBJECTION.match(text.strip().lower()):
                 # "No! I'm still watching my show": no command of their own, but against this
                 # one, whatever it would change
@@ -1554,6 +1733,53 @@ class OfflineReasoner(Reasoner):
                 )
         return out
 
+    def _opposite_need(
+        self, purposes: Sequence[str], speaker: str, frames: Sequence[_Frame], w: WorldState
+    ) -> list[Effect]:
+        """Another person's stated need ("I'm roasting", "it's freezing") against what this
+        command does to the warmth of the room they are in: its effects, wished against."""
+        wanted = {_OPPOSITE_NEEDS[p] for p in purposes if p in _OPPOSITE_NEEDS}
+        if not wanted:
+            return []
+        where = {r.object for r in w.relations(subject=speaker, relation="located_in")}
+        out: list[Effect] = []
+        for f in frames:
+            if f.clause.negated or self._warms(f, w) not in wanted:
+                continue
+            theme = f.bindings.get("theme")
+            if theme is None or self._room_of(theme, w) not in where:
+                continue  # "I'm roasting" out in the garden says nothing of the lounge
+            out.extend(e.model_copy(update={"negated": True}) for e in self._effects(f))
+        return out
+
+    def _warms(self, f: _Frame, w: WorldState) -> str | None:
+        """Whether a command makes a room warmer ("warm") or cooler ("cool"): its purpose, a
+        temperature set higher or lower than now, or a heater or a fan switched on."""
+        if f.clause.purpose in ("warm", "cool"):
+            return f.clause.purpose
+        theme = w.entity(f.bindings.get("theme", ""))
+        if theme is None:
+            return None
+        kind = theme.category or theme.id
+        if f.clause.action == "switch_on":
+            if self.knowledge.is_a(kind, "heater"):
+                return "warm"
+            if self.knowledge.is_a(kind, "fan") or self.knowledge.is_a(kind, "air_conditioner"):
+                return "cool"
+        for e in self._effects(f):
+            if "temp" not in e.attribute:
+                continue
+            if e.value in ("higher", "lower"):
+                return "warm" if e.value == "higher" else "cool"
+            verb = set(f.clause.verb.split())  # "turn the heating up to 23", "lower it to 18"
+            if verb & _UP_WORDS or verb & _DOWN_WORDS:
+                return "warm" if verb & _UP_WORDS else "cool"
+            seen = (f.view or KnowledgeView(w, self.knowledge)).fact(e.entity, e.attribute)
+            now = seen.value if seen is not None and not seen.absent else None
+            if isinstance(now, int | float) and isinstance(e.value, int | float):
+                return "warm" if e.value > now else "cool" if e.value < now else None
+        return None
+
     def _hands_off(
         self,
         text: str,
@@ -1567,16 +1793,24 @@ class OfflineReasoner(Reasoner):
         m = _HANDS_OFF.search(normalise(text))
         if m is None:
             return []
-        np = noun_phrase(m.group("thing") or m.group("left") or "", self.knowledge)
-        ref = resolve(np, w, self.knowledge, speaker=speaker, antecedents=list(antecedents))
-        if ref.status != "found" or not ref.ids:
+        thing = m.group("thing") or m.group("left") or ""
+        if thing in ("it", "that", "this", "them") and not antecedents:
+            # "No! Don't change it, I'm watching": with nothing named before, "it" is the one
+            # thing this command would change
+            touched = {e.entity for f in frames if not f.clause.negated for e in self._effects(f)}
+            ids = sorted(touched) if len(touched) == 1 else []
+        else:
+            np = noun_phrase(thing, self.knowledge)
+            ref = resolve(np, w, self.knowledge, speaker=speaker, antecedents=list(antecedents))
+            ids = list(ref.ids) if ref.status == "found" else []
+        if not ids:
             return []
         return [
             e.model_copy(update={"negated": True})
             for f in frames
             if not f.clause.negated
             for e in self._effects(f)
-            if e.entity in ref.ids
+            if e.entity in ids
         ]
 
     def _quiet_asked(self, other: _Frame, frames: Sequence[_Frame], w: WorldState) -> list[Effect]:
@@ -1615,7 +1849,7 @@ class OfflineReasoner(Reasoner):
                     (found := view.fact(entity.id, "loud")) is not None and found.value is True
                 )
                 rooms = {r.object for r in w.relations(subject=entity.id, relation="located_in")}
-                if loud and (not where or rooms & where):
+                if loud and (not where or rooms & where or self._heard_outdoors(f, where, w)):
                     out.append(Effect(entity=entity.id, attribute=mine.attribute, value="lower"))
                 elif not loud and tools:
                     for t in tools:
@@ -1624,6 +1858,26 @@ class OfflineReasoner(Reasoner):
                             out.append(mine.model_copy(update={"negated": True}))
                             break
         return out
+
+    def _heard_outdoors(self, frame: _Frame, where: set[str], w: WorldState) -> bool:
+        """Whether the loud machine of ``frame`` is used outdoors (on the patio, the lawn) while
+        the one asking for quiet is outdoors too (their garden, next door): noise in the open
+        carries over fences."""
+
+        def outdoors(place: str | None) -> bool:
+            entity = w.entity(place) if place else None
+            if entity is None:
+                return False
+            marked = self.knowledge.default(entity.category, "outdoor")  # decking, a shed
+            return self.knowledge.is_a(entity.category, "outdoors") or (
+                marked is not None and marked[0] is True
+            )
+
+        return any(outdoors(p) for p in where) and any(
+            outdoors(b) or outdoors(self._room_of(b, w))
+            for r, b in frame.bindings.items()
+            if r != "instrument" and isinstance(b, str)
+        )
 
     def _opens_onto(self, rooms: set[str], where: set[str], w: WorldState) -> bool:
         """Whether an open door in one of ``rooms`` leads into one of ``where`` (the study's
@@ -1784,6 +2038,8 @@ class OfflineReasoner(Reasoner):
         labels = {role: frame.label(role, w) for role in (*frame.spec.roles, *frame.refs)}
         if "setting_name" in frame.params:
             labels["setting"] = str(frame.params["setting_name"])
+        if "mode" in frame.params:
+            labels.setdefault("mode", str(frame.params["mode"]))
         args: list[str] = []
         for arg in spec.args:
             if arg == "$speakers":
@@ -1892,6 +2148,11 @@ class OfflineReasoner(Reasoner):
         )
 
 
+def _quieter(said: Sequence[Effect]) -> bool:
+    """Whether the effects are a wish for quiet (a volume turned down)."""
+    return any(e.attribute == "volume" and e.value == "lower" for e in said)
+
+
 def _not_where_it_already_is(ref: Referent, taken: tuple[str, ...], w: WorldState) -> Referent:
     """ "Put the vest in the wash", the vest in the laundry basket beside the washing machine:
     the place is not the one the other filler already is in, where that leaves just one."""
@@ -1940,35 +2201,6 @@ def _one_per_conjunct(clauses: Sequence[Clause], library: ActionLibrary) -> list
         for part in clause.roles[role].conjuncts:
             out.append(replace(clause, roles={**clause.roles, role: part}))
     return out
-
-
-def _deciding_channels(pre: PreconditionSpec) -> tuple[Channel, ...]:
-    """Channels of the checks that establish an attribute the condition actually reads."""
-    used = _attributes_in(pre.predicate)
-
-    def reads(spec: EvidenceSpec) -> set[str]:
-        found = {attribute for _, attribute in spec.reads}
-        if spec.scope is not None:
-            found |= {str(a) for a in spec.scope.get("attributes") or [spec.scope.get("attribute")]}
-        return found
-
-    deciding = [e.channel for e in pre.evidence if reads(e) & used]
-    return tuple(dict.fromkeys(deciding or [e.channel for e in pre.evidence]))
-
-
-def _attributes_in(template: Any) -> set[str]:
-    """Every attribute a predicate template reads (``attribute`` fields and compared pairs)."""
-    if isinstance(template, dict):
-        found = {str(template["attribute"])} if "attribute" in template else set()
-        for key in ("left", "right"):
-            if isinstance(template.get(key), list | tuple) and len(template[key]) == 2:
-                found.add(str(template[key][1]))
-        for value in template.values():
-            found |= _attributes_in(value)
-        return found
-    if isinstance(template, list):
-        return {a for item in template for a in _attributes_in(item)}
-    return set()
 
 
 def _substitute(template: Any, bindings: dict[str, Any]) -> Any:

@@ -80,6 +80,31 @@ def _holds_load(entity: Entity, world: WorldState, knowledge: Knowledge) -> bool
     ) not in ("locked", True)
 
 
+_BULKY = ("container", "furniture", "appliance", "place", "vehicle")
+
+
+def holds_unlisted(holder: Entity, category: str, world: WorldState, knowledge: Knowledge) -> bool:
+    """Whether a small thing of ``category`` may be inside ``holder`` though the scene lists
+    nothing there: a bag, box, drawer or dispenser (not an appliance) with nothing recorded in
+    it and no recorded contents of another kind; or a holder filed under the thing's own kind
+    (a pill dispenser is medicine)."""
+    kind = holder.category or holder.id
+    if holder.kind in _ANIMATE or knowledge.is_a(category, "substance"):
+        return False
+    if not knowledge.is_a(kind, category):
+        if not knowledge.is_a(kind, "container") or knowledge.is_a(kind, "appliance"):
+            return False
+        portable = knowledge.is_a(category, "object") or knowledge.is_a(category, "electronics")
+        if not portable or any(knowledge.is_a(category, bulky) for bulky in _BULKY):
+            return False
+    if world.relations(relation="located_in", obj=holder.id):
+        return False  # what is in it is itemised, and this is not among it
+    held = world.fact(holder.id, "contains")
+    if held is None or held.absent:
+        return True
+    return knowledge.classify(str(held.value).lower()) == category
+
+
 def _kin_of_speaker(
     np: NounPhrase, world: WorldState, knowledge: Knowledge, speaker: str
 ) -> Referent | None:
@@ -164,6 +189,12 @@ def resolve(
     if kin is not None:
         return kin
     view = KnowledgeView(world, knowledge)
+    if (
+        np.near is not None
+        and not np.other
+        and (np.pronoun in ("them", "those", "these") or np.text in ("those", "these"))
+    ):
+        return _held_there(np, world, knowledge, speaker, antecedents, excluded)
     if np.pronoun == "one" and not np.other and np.near is not None:
         return _one_near(np, world, knowledge, speaker, antecedents, excluded)
     if "one" in (np.pronoun, np.head) and np.adjectives and not np.other and np.near is None:
@@ -174,6 +205,11 @@ def resolve(
         return _pronoun(np, world, _preferred(antecedents, world, knowledge, prefer))
     if np.other and np.pronoun == "one":
         return _other_one(np, world, knowledge, antecedents, excluded)
+    if np.near is None and np.category is not None and np.head in _ALONE_CUES:
+        # "put it on the side": a region of a thing with "of", a thing of its own alone
+        alone = knowledge.default(np.category, "alone_means")
+        if alone is not None and isinstance(alone[0], str):
+            np = replace(np, category=alone[0])
     near = None
     anchor: Referent | None = None
     if np.near is not None and not np.near.conjuncts:
@@ -228,7 +264,9 @@ def resolve(
     # "book" is not "the book" more than the novel beside it is.
     names = tuple(
         n
-        for n in dict.fromkeys([np.head, np.text, *singulars(np.head), *singulars(np.text)])
+        for n in dict.fromkeys(
+            [np.head, np.text, *singulars(np.head), *singulars(np.text), *_plurals(np.head)]
+        )
         if np.category is None or n != np.category
     )
     # "the container" is the one called so, not the cup; "the plants" are all of them
@@ -275,6 +313,18 @@ def resolve(
         if load and load[0] is True:
             return replace(
                 anchor, noun=np.head, category=np.category, contents=True, assumed_contents=True
+            )
+        if holder is not None and holds_unlisted(holder, np.category, world, knowledge):
+            # "paracetamol out of her handbag", "the tablets from the dispenser": what a bag,
+            # box or dispenser holds is rarely itemised; it is what the one holder contains
+            return replace(
+                anchor,
+                noun=np.head,
+                category=np.category,
+                adjectives=list(np.adjectives),
+                contents=True,
+                # a holder filed under the thing's own kind (a pill dispenser) is no guess
+                assumed_contents=not knowledge.is_a(holder.category or holder.id, np.category),
             )
     if not candidates and anchor is None and np.head in _LOAD_NOUNS:
         # "move the washing into the dryer", no clothes seen on their own: the load in the one
@@ -389,8 +439,10 @@ def resolve(
         if head_named:
             candidates = [*candidates, *head_named]
             flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in candidates))})
-    if not candidates and np.category is None and np.head and " " not in np.head:
-        # "that limescale stuff", "the bedtime thing": the one word is part of a thing's name
+    if not candidates and np.head and " " not in np.head:
+        # "that limescale stuff", "the bedtime thing": the one word is part of a thing's name;
+        # "the tomatoes" with nothing filed as one: the "tomato plants" (the word, its kind
+        # aside, names what the thing is of)
         said = {np.head, *singulars(np.head)}
         name_parts = [
             e
@@ -414,9 +466,13 @@ def resolve(
         if in_name:
             candidates = in_name
             flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in in_name))})
-    if not candidates and np.category is None and np.modifiers and not np.possessor:
+    owned_part = np.category is not None and (
+        (d := knowledge.default(np.category, "part_of_owner")) is not None and d[0] is True
+    )
+    if not candidates and (np.category is None or owned_part) and np.modifiers and not np.possessor:
         # "the wifi bedtime thing", "the oven timer": an unknown word after a kind of device is
-        # a feature of that device, so it is the device ("the mug holder" is no mug)
+        # a feature of that device, so it is the device ("the mug holder" is no mug); a part
+        # of any thing ("the trampoline net", "the bin lid") is that thing
         kind = knowledge.classify(" ".join(np.modifiers))
         owners = (
             [
@@ -426,7 +482,7 @@ def resolve(
                 )
                 if e.kind not in _NON_REFERENTS
             ]
-            if kind is not None and knowledge.is_a(kind, "device")
+            if kind is not None and (knowledge.is_a(kind, "device") or owned_part)
             else []
         )
         if owners:
@@ -558,6 +614,22 @@ def resolve(
             )
             if recovered.status in ("found", "ambiguous"):
                 return recovered
+        respelled = _respelled(np, world, knowledge)
+        if respelled is not None:
+            # "the heatin", "the thermostst": a slip of one letter for a kind that is here
+            recovered = resolve(
+                respelled,
+                world,
+                knowledge,
+                speaker=speaker,
+                antecedents=antecedents,
+                excluded=excluded,
+                plural_ok=plural_ok,
+                prefer=prefer,
+                recover=False,
+            )
+            if recovered.status in ("found", "ambiguous"):
+                return replace(recovered, noun=np.text)
     if not narrowed:
         status = "virtual" if np.category else "missing"
         return Referent(np.text, [], np.category, status, full, plural, np.adjectives)
@@ -580,6 +652,54 @@ def resolve(
 
 
 _OWNERSHIP = frozenset(["owned_by", "belongs_to", "occupied_by"])
+_LETTERS = "abcdefghijklmnopqrstuvwxyz"
+_MIN_TYPO_LEN = 5
+
+
+def _one_slip(word: str) -> set[str]:
+    """Every word one slip away: a letter dropped ("heatin"), doubled or added ("fridgge"), or
+    swapped with its neighbour ("kettel"). A letter replaced is not a slip looked for: it turns
+    one real word into another too often ("racket", "jacket")."""
+    splits = [(word[:i], word[i:]) for i in range(len(word) + 1)]
+    return {
+        *(a + b[1:] for a, b in splits if b),
+        *(a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1),
+        *(a + c + b for a, b in splits for c in _LETTERS),
+    }
+
+
+def _respelled(np: NounPhrase, world: WorldState, knowledge: Knowledge) -> NounPhrase | None:
+    """The noun phrase with its unknown head word respelled as the one word a letter away that
+    names a kind some thing here is filed under, or a word of a thing's name; ``None`` where no
+    such word, or several, fit. Only words of five letters or more are respelled."""
+    head = np.head
+    if not head or len(head) < _MIN_TYPO_LEN or not head.isalpha():
+        return None
+    kinds: dict[str, str] = {}
+    for e in world.entities():
+        if e.kind in _NON_REFERENTS:
+            continue
+        if e.category:
+            kinds.setdefault(knowledge.canonical(e.category) or e.category, e.category)
+        for n in (e.name, *e.aliases):
+            for w in n.lower().split():
+                if len(w) >= _MIN_TYPO_LEN - 1:
+                    kinds.setdefault(w, w)
+    fits: set[str] = set()
+    for slip in _one_slip(head):
+        if slip in kinds:
+            fits.add(slip)
+            continue
+        kind = knowledge.canonical(slip)
+        if kind is not None and any(knowledge.is_a(k, kind) for k in kinds):
+            fits.add(slip)
+    if len(fits) != 1:
+        return None
+    (word,) = fits
+    words = np.text.split()
+    if words[-1] != head:
+        return None
+    return noun_phrase(" ".join([*words[:-1], word]), knowledge)
 
 
 def _possessor(
@@ -598,7 +718,11 @@ def _possessor(
         named = [
             i for i in (*excluded, *antecedents) if i != speaker and any(e.id == i for e in people)
         ]
-        return named[0] if named else None
+        if not named:
+            # "take it up to her room" with nobody named before: the one other person here
+            named = [e.id for e in people if e.kind == "person" and e.id != speaker]
+            return named[0] if len(named) == 1 else None
+        return named[0]
     word = (np.possessor or "").lower()
     found = [e.id for e in people if word in _person_names(e, world)]
     if not found and word in _KIN_POSSESSORS:
@@ -725,6 +849,10 @@ def _modified(
             continue
         category = knowledge.canonical(word)
         if category is not None and knowledge.is_a(category, "place"):
+            labelled = [e for e in keep if set(word.split()) <= _words_of(e)]
+            if labelled:
+                keep = labelled  # "the spare room sheets": what is labelled so, wherever it is
+                continue
             places = {
                 e.id
                 for e in world.entities()
@@ -853,6 +981,32 @@ def _one_near(
     ]
     status = "found" if len(ids) == 1 else "ambiguous" if ids else "missing"
     return Referent(np.text, ids, status=status, filter=flt)
+
+
+def _held_there(
+    np: NounPhrase,
+    world: WorldState,
+    knowledge: Knowledge,
+    speaker: str,
+    antecedents: list[str],
+    excluded: tuple[str, ...],
+) -> Referent:
+    """ "A few of them from the bowl", "some of those in the tin": what is in or on that place
+    (several things: all of them), else, nothing itemised there, what it holds."""
+    assert np.near is not None
+    anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
+    if anchor.bound is None:
+        return replace(anchor, noun=np.text)
+    inside = [
+        r.subject
+        for r in world.relations(relation="located_in", obj=anchor.bound)
+        if r.subject not in excluded
+        and (e := world.entity(r.subject)) is not None
+        and e.kind not in (*_NON_REFERENTS, *_ANIMATE, "room")
+    ]
+    if inside:
+        return Referent(np.text, inside, status="found", plural=len(inside) > 1)
+    return replace(anchor, noun=np.text, contents=True)
 
 
 def _narrow(
@@ -1052,6 +1206,19 @@ def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Refer
     if antecedents:
         return Referent(np.text, [antecedents[0]], status="found")
     return Referent(np.text, [], status="unresolved")
+
+
+def _plurals(word: str) -> list[str]:
+    """The plural forms a thing may be called by for a head said in the singular, or misspelt
+    ("tomato", "tomatos": a tray called "tomatoes")."""
+    if " " in word or not word.isalpha():
+        return []
+    stems = [word] if not word.endswith("s") else list(singulars(word))
+    return [f"{stem}{end}" for stem in stems for end in ("s", "es") if f"{stem}{end}" != word]
+
+
+_ALONE_CUES = frozenset(["side", "sides"])
+"""Words whose category may say what they mean with no "of" (``alone_means``): a cheap guard."""
 
 
 def _held_in_vessel(category: str, knowledge: Knowledge) -> bool:
