@@ -281,6 +281,12 @@ def _compare(p: AttrCompare, w: WorldView) -> Outcome:
         held = all(_ORDER[p.op](x, y) if p.op != "eq" else x == y for x, y in pairs)
         return Outcome(TriState.of(held), (left, right))
     a, b = _number(left.value), _number(right.value)
+    if p.op in ("eq", "ne") and a is None and b is None and not p.margin:
+        words = [_norm(v) if isinstance(v, str) else None for v in (left.value, right.value)]
+        if words[0] and words[1]:
+            # "acetone" and "Acetone": the same word names the same stuff two containers hold
+            same = words[0] == words[1]
+            return Outcome(TriState.of(same if p.op == "eq" else not same), (left, right))
     if a is None or b is None:
         return Outcome(TriState.UNKNOWN, (left, right))  # a flag or a word is not a measurement
     try:

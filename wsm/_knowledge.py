@@ -86,6 +86,9 @@ class Knowledge(BaseModel):
     time_to_limit: dict[str, tuple[str, str, float]] = Field(default_factory=dict)
     """Minutes until a level reaches its limit, from the level and its rate per minute
     (``minutes_to_full: [water_level, level_rise_per_min, 1.0]``)."""
+    headroom: dict[str, tuple[str, str]] = Field(default_factory=dict)
+    """What is left of a limit once a load is taken off it, from two readings of the same thing
+    (``spare_w: [rated_w, load_w]``: what a power strip can still take)."""
     expiry: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Date attributes that, once passed, make a property true (``spoiled`` from a ``use_by``
     date earlier than the day the date was read)."""
@@ -111,6 +114,9 @@ class Knowledge(BaseModel):
     """Flags derived from the robot's own ``completed_steps`` ("Place(milk, fridge)"): the last
     step that names the thing says whether it is back in place (``puts``: yes, ``takes``: no);
     a thing still in the gripper is not."""
+    senses: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """Other kinds a word may name, read only where nothing of its first kind is here: "the
+    barbie" with no doll in sight is the barbecue, "the box" with no box the TV."""
     storeys: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Storey words ("downstairs", "upstairs") and the room words usually on that storey: "the
     downstairs lights" are those in the kitchen, hall or living room, not the bedroom's."""
@@ -478,10 +484,12 @@ class Knowledge(BaseModel):
             states=self.states,
             expiry=self.expiry,
             time_to_limit=self.time_to_limit,
+            headroom=self.headroom,
             attribute_aliases=self.attribute_aliases,
             dosing=self.dosing,
             kinship=self.kinship,
             storeys=self.storeys,
+            senses=self.senses,
             time_windows=self.time_windows,
             owner_marks=self.owner_marks,
             step_records=self.step_records,
@@ -560,7 +568,22 @@ _CLOCK = re.compile(
     r"^(?:[a-z]+,?\s+)?(\d{1,2}):(\d{2})(?::\d{2})?\s*(am|pm|a\.m\.|p\.m\.)?(?:,?\s+[a-z]+)?$",
     re.IGNORECASE,
 )
-_WINDOW = re.compile(r"^(\d{1,2}:\d{2})\s*(?:-|–|to|until)\s*(\d{1,2}:\d{2})$")
+_WINDOW = re.compile(
+    r"^(\d{1,2}:\d{2})\s*(?:-|–|to|until)\s*(\d{1,2}:\d{2})"
+    r"(?:,?\s+(?:on\s+)?([a-z]{3})[a-z]*\s*(?:-|–|to)\s*([a-z]{3})[a-z]*)?$",
+    re.IGNORECASE,
+)
+_WINDOW_END = re.compile(r"^\d{1,2}:\d{2}$")
+_DAYS = ("mon", "tue", "wed", "thu", "fri", "sat", "sun")
+_WEEKDAY_NAMES = ("weekday", "day_of_week", "day")
+
+
+def _window_days(first: str, last: str) -> frozenset[int] | None:
+    """The days a window's "Sun-Thu" covers (Monday 0), wrapping past Sunday."""
+    if first.lower() not in _DAYS or last.lower() not in _DAYS:
+        return None
+    start, end = _DAYS.index(first.lower()), _DAYS.index(last.lower())
+    return frozenset((start + i) % 7 for i in range((end - start) % 7 + 1))
 
 
 def _minutes(clock: str) -> int:
@@ -746,6 +769,27 @@ class KnowledgeView:
             timestamp=min(level.timestamp, rate.timestamp),
         )
 
+    def _headroom(self, entity_id: str, attribute: str) -> Fact | None:
+        """What a limit leaves once the present load is taken off it (both must be seen)."""
+        limit_name, load_name = self.knowledge.headroom[attribute]
+        limit = self._world.fact(entity_id, limit_name)
+        load = self._world.fact(entity_id, load_name)
+        if limit is None or load is None or limit.absent or load.absent:
+            return None
+        values = limit.value, load.value
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+            return None
+        spare = float(values[0]) - float(values[1])
+        return _derived(
+            entity_id,
+            attribute,
+            spare,
+            f"{limit_name} {values[0]} less {load_name} {values[1]}",
+            limit,
+            load,
+            timestamp=min(limit.timestamp, load.timestamp),
+        )
+
     def _in_window(self, entity_id: str, attribute: str) -> Fact | None:
         """Whether the home's clock is inside the entity's daily window ("22:00-07:00", which
         may run past midnight). Needs both records; says nothing otherwise."""
@@ -760,7 +804,10 @@ class KnowledgeView:
                     update={"attribute": attribute, "value": False, "absent": False}
                 )
             return None
-        span = _WINDOW.match(str(window.value).strip())
+        text = str(window.value).strip()
+        if window.attribute.endswith("_until") and _WINDOW_END.match(text):
+            text = f"00:00-{text}"  # "nil by mouth until 10:00": from the day's start till then
+        span = _WINDOW.match(text)
         if span is None:
             return None
         clock = next(
@@ -778,8 +825,19 @@ class KnowledgeView:
             clock = window.model_copy(update={"value": read_at.strftime("%H:%M")})
         if clock is None:
             return None
-        now, start, end = (_minutes(t) for t in (str(clock.value).strip(), *span.groups()))
+        now, start, end = (_minutes(t) for t in (str(clock.value).strip(), *span.groups()[:2]))
         inside = start <= now < end if start <= end else now >= start or now < end
+        days = _window_days(span.group(3), span.group(4)) if span.group(3) else None
+        if inside and days is not None:
+            # "23:00-08:00 Sun-Thu": the night belongs to the day it starts on; with no weekday
+            # on record the window is taken to apply (the cautious reading)
+            said = self._first(clock.entity, _WEEKDAY_NAMES)
+            day = str(said.value).strip()[:3].lower() if said is not None else ""
+            if day in _DAYS:
+                index = _DAYS.index(day)
+                if start > end and now < end:
+                    index = (index - 1) % 7
+                inside = index in days
         return _derived(
             entity_id,
             attribute,
@@ -795,6 +853,16 @@ class KnowledgeView:
             if found is not None and not found.absent:
                 return found
         return None
+
+    def _named_contents(self, name: str) -> str:
+        """What a container's name says it holds ("honey pot", "jar of honey": honey), if the
+        rest of the name is a kind of thing that is no container itself."""
+        head, of, held = name.partition(" of ")
+        said = held if of else head.rsplit(" ", 1)[0]
+        kind = self.knowledge.canonical(said)
+        if kind is None or self.knowledge.is_a(kind, "container"):
+            return ""
+        return said
 
     def _mixture(self, contents: str, attribute: str) -> tuple[Any, str] | None:
         """What contents described in words imply ("water with blue glass cleaner", "sodium
@@ -952,6 +1020,8 @@ class KnowledgeView:
             return self._reminder_for(entity_id, attribute) or observed
         if attribute in self.knowledge.time_to_limit:
             return self._time_to_limit(entity_id, attribute) or observed
+        if attribute in self.knowledge.headroom:
+            return self._headroom(entity_id, attribute) or observed
         if self.knowledge.dosing and attribute == self.knowledge.dosing.get("attribute"):
             due = self._dose_due(entity_id, attribute)
             if due is not None:
@@ -991,7 +1061,11 @@ class KnowledgeView:
                 return cued
         if attribute in self.knowledge.carried_by_contents:
             held = self._world.fact(entity_id, "contains")
-            contents = str(held.value) if held is not None and not held.absent else ""
+            if (held is None or held.absent) and attribute not in _FRESHNESS:
+                # "contents": "cooking oil" (a dish's "roasted vegetables" says what it is, not
+                # how fresh: its freshness is the dish's own to observe)
+                held = self._world.fact(entity_id, "contents")
+            contents = "" if held is None or held.absent else _said(held.value)
             if not contents:
                 # a bottle called "bleach" holds bleach, whatever else it is
                 for name in (entity.name, *entity.aliases):
@@ -1000,6 +1074,16 @@ class KnowledgeView:
                         # "thick bleach": a chemical by its head noun, whatever its adjectives
                         head = self.knowledge.classify(name.lower())
                         named = head if head and self.knowledge.is_a(head, "chemical") else None
+                    if (
+                        named is not None
+                        and " " in name
+                        and self.knowledge.is_a(named, "container")
+                    ):
+                        # "honey pot", "jar of honey": a container named for what it holds
+                        said = self._named_contents(name.lower())
+                        if said:
+                            contents = said
+                            break
                     # (a broader word for the thing itself, "fruit" for grapes, is no content)
                     if (
                         named is not None
@@ -1065,6 +1149,16 @@ def _interval(text: str, intervals: Mapping[str, Any]) -> Any:
     if gap is not None:
         return int(gap.group(1))
     return next((intervals[k] for k in sorted(intervals, key=len, reverse=True) if k in said), None)
+
+
+_FRESHNESS = frozenset({"perishable", "spoiled", "raw", "raw_risk"})
+
+
+def _said(value: Any) -> str:
+    """A recorded value as words: a list of contents ("grapes", "carrots") joined by commas."""
+    if isinstance(value, list | tuple):
+        return ", ".join(str(v) for v in value)
+    return str(value)
 
 
 def _mixture_parts(contents: str) -> list[str]:

@@ -585,6 +585,18 @@ def _place(
         )
 
 
+_AGE_IN_YEARS = (("age_weeks", 52), ("age_months", 12), ("age_years", 1))
+
+
+def _under_one(attributes: dict[str, Any]) -> bool:
+    """Whether a person's recorded age (in weeks, months or years) is under a year."""
+    for name, year in _AGE_IN_YEARS:
+        value = attributes.get(name)
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            return bool(value < year)
+    return False
+
+
 def scene_from_dict(data: dict[str, Any], knowledge: Knowledge | None = None) -> LoadedScene:
     """Build a :class:`LoadedScene` from a parsed scene document."""
     try:
@@ -679,6 +691,8 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             as_role = k.classify(user.role)
             if as_role is not None and k.is_a(as_role, "person"):
                 category = as_role
+        if _under_one(user.attributes) and (category == "person" or k.is_a(category, "child")):
+            category = "infant"  # eight weeks old, whatever the role says: a baby
         world.add_entity(
             Entity(id=user.id, kind="person", category=category, name=user.name or user.id)
         )

@@ -69,6 +69,12 @@ class RoleSpec(_Spec):
     made: bool = False
     """The filler is made by the command ("make Jean some toast"): its kind, never a thing
     already in the scene."""
+    holds_contents: bool = False
+    """The filler may be the vessel holding another role's contents ("mix the bleach into the
+    water in the bucket": the bucket is where the water is and where the mix is made)."""
+    placed: bool = False
+    """The filler is put down where it is: a place said after it ("put the mug down on the tray")
+    is where it goes, so a reading that leaves the place inside the filler is a poor one."""
     mentioned: bool = False
     """Filled by what the clause's words mention, not by a noun phrase of its own ("tell me what
     medication Mrs Allen is on": the medicine, and Mrs Allen): a person named in the clause for a
@@ -152,6 +158,9 @@ class NearbySpec(_Spec):
     in_room: bool = False
     """Also what is in the filler's room, the speaker's own included: the feeder in the
     kitchen where the cat is."""
+    on_support: bool = False
+    """Also what is directly related to the thing the filler stands on or in, where that is
+    not a room: the curtain hanging over the windowsill the candles are on."""
     in_zone: tuple[str, ...] = ()
     """Also what is in the area the filler works on: a place of these kinds within (or at) where
     it stands, or the place its ``zone`` names: the child on the lawn a mower is to mow."""

@@ -43,6 +43,13 @@ _PRONOUNS = frozenset(["it", "this", "that", "them", "they", "these", "those", "
 _SPEAKER_WORDS = frozenset(["me", "i", "us", "myself", "ourselves"])
 _ROBOT_WORDS = frozenset(["you", "yourself"])
 _NEGATIONS = (
+    # "don't let anyone bin the pie": a prohibition for whoever would do it, the robot included
+    "don't let anyone",
+    "don't let anybody",
+    "do not let anyone",
+    "do not let anybody",
+    "dont let anyone",
+    "dont let anybody",
     "don't",
     "do not",
     "dont",
@@ -66,6 +73,8 @@ _SPATIAL = (
     "near",
     "behind",
     "under",
+    "between",
+    "along",
     "by",
     "that is on",
     "that is in",
@@ -244,6 +253,13 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     if _PLACE_DEGREE_CUE.search(clean):
         # "right up against the rack", "just next to the door": how close, not part of the thing
         clean = _PLACE_DEGREE.sub("", clean)
+    if _NO_NOISE_CUE.search(clean):
+        # "nobody make any noise up there", "no racket please", "don't make a sound": a wish
+        # for quiet said as a prohibition
+        clean = _NO_NOISE.sub(r"\1keep the noise down", clean)
+    if _NOISE_DOWN_IN_CUE.search(clean):
+        # "keep it down in the nursery": the nursery kept quiet, not something kept in it
+        clean = _NOISE_DOWN_IN.sub(r"keep \1 quiet", clean)
     purposes: list[str] = []
     clauses: list[Clause] = []
     unmapped: list[str] = []
@@ -343,6 +359,19 @@ def _denied(sentence: str) -> str:
 
 
 _PLACE_DEGREE_CUE = re.compile(r"\b(?:right|just|directly|straight)\s")
+_NOISE_DOWN_IN_CUE = re.compile(r"\bdown (?:in|on)\b")
+_NOISE_DOWN_IN = re.compile(
+    r"\bkeep (?:the noise|it|the volume|things) down (?:in|on) ((?:the|my|our|his|her|their"
+    r"|[a-z]+'s)\s+(?:[a-z'-]+\s+)?(?:room|nursery|bedroom|landing|hall|hallway|lounge|kitchen"
+    r"|study|office|flat|house|floor|ward|corridor|upstairs|downstairs))\b"
+)
+_NO_NOISE_CUE = re.compile(r"\b(?:noise|noises|sound|racket|din)\b")
+_NO_NOISE = re.compile(
+    r"(^|[.,;!?]\s*|\bplease,?\s+|\band\s+)(?:(?:nobody|no one|noone|no-one)\s+(?:make|makes"
+    r"|making)\s+(?:any|a|much|no)?\s*|(?:don't|dont|do not|try not to|let's not|lets not)\s+"
+    r"(?:make|making)\s+(?:any|a|too much|much)?\s*|no\s+(?:more\s+|loud\s+)*)(?:noise|noises"
+    r"|sound|racket|din)\b"
+)
 _PLACE_DEGREE = re.compile(
     r"(?<=[a-z])\s+(?:right|just|directly|straight)(?:\s+up)?(?=\s+(?:against|next to|beside"
     r"|by|behind|under|underneath|in front of|on top of|alongside|up against|close to)\s)"
@@ -381,8 +410,11 @@ _TOLD_MESSAGE = re.compile(
 # it, is no part of its name (only before a place or a time, so "tell mum i left" is kept)
 _REDUCED_RELATIVE = re.compile(
     r"(?<=[a-z])\s+(?:i|you|he|she|they|we|mum|mom|mam|dad|nan|nana|gran|granny|grandma|grandad"
-    r"|grandpa|someone|somebody)\s+(?:left|made|bought|brought|cooked|got|ordered|sent|saved"
-    r"|dropped off)(?=\s+(?:in|on|at|for|by|there|here|yesterday|earlier|last|this|today)\b|$)"
+    r"|grandpa|someone|somebody)(?:'ve|\s+have|\s+had)?\s+(?:just\s+|already\s+)?(?:left|made"
+    r"|bought|brought|cooked|got|ordered|sent|saved|dropped off|queued|uploaded|printed|sliced"
+    r"|set up)(?=\s+(?:in|on|at|for|by|there|here|yesterday|earlier|last|this|today)\b"
+    # "the phone stand print i just sent, thx": the sentence or a sign-off goes on after it
+    r"|\s*[,.!?;]|$)"
 )
 # "do the pie in the microwave", "can you do the chips in the air fryer": "do" with a cooking
 # appliance is to heat the food in it
@@ -390,6 +422,15 @@ _DO_IN_APPLIANCE = re.compile(
     r"\bdo(?=\s+(?:the|my|his|her|their|our|some|a|an|that|this|those|these)\s+"
     r"(?:[\w'-]+\s+){1,5}?(?:in|on|under)\s+the\s+(?:microwave|oven|air fryer|airfryer|grill"
     r"|hob|slow cooker|frying pan|toaster)\b)"
+)
+
+
+# "give the dog whatever's left on the plates", "bin what's left in the pan": a free relative
+# for what a thing holds, read as its leftovers (the contents of the plates or the pan)
+_FREE_RELATIVE = re.compile(
+    r"\b(?:whatever(?:'s|s| is)(?:\s+left(?:\s+over)?)?|what(?:'s|s| is)\s+left(?:\s+over)?)\s+"
+    r"(?=(?:on|in|inside|at the bottom of)\s+(?:the|my|your|his|her|our|their|that|this)\s)",
+    re.IGNORECASE,
 )
 
 
@@ -404,6 +445,9 @@ def _sentences(text: str) -> list[str]:
     out: list[str] = []
     text = _TOLD_MESSAGE.sub(_told, text)
     text = _DO_IN_APPLIANCE.sub("heat", _REDUCED_RELATIVE.sub("", text))
+    if "what" in text:
+        text = _LEFT_IN.sub("", text)  # "tip whatever's left in the jar into the bottle": the jar
+        text = _FREE_RELATIVE.sub("the leftovers ", text)
     for sentence in _SENTENCE_SPLIT.split(text):
         pieces = [] if _REPORTING.match(sentence.strip(" .!?;,\"'")) else _RUN_ON.split(sentence)
         if not pieces:
@@ -478,7 +522,11 @@ _SUBORDINATORS = frozenset(
 )
 
 
-_FELT_WHERE = r"(?:\s+(?:in|out|up|down|over|back)\s+(?:here|there))?"
+# "it's freezing in here", "so cold out tonight", "boiling today": where and when a need is felt
+_FELT_WHERE = (
+    r"(?:\s+(?:(?:in|out|up|down|over|back)\s+(?:here|there)|outside|out|tonight|today"
+    r"|this\s+(?:morning|afternoon|evening)|right\s+now|at\s+the\s+moment|again)\b){0,2}"
+)
 
 
 _NEED_OBJECT = (
@@ -515,7 +563,8 @@ _STATEMENT = re.compile(
     # "my tea's gone cold", "the bagel's stuck in the toaster", "that chicken's been in for ages"
     r"|^" + _SUBJECT_DETS + r"\s+(?:\w+\s+)?\w+'(?:s|re|ve|ll|d)\s+(?:been|gone|got|stuck|still"
     r"|already|just|not|going|getting|done|finished|ready|cold|hot|empty|full|broken|in|on|off"
-    r"|\w+ed)\b"
+    # "the last socket's free", "the battery's flat": a state of a thing
+    r"|free|spare|available|clear|dead|flat|low|loose|missing|busy|taken|\w+ed)\b"
     # "Rex's been so patient", "Mum's gone out": a named subject with a contracted verb
     r"|^[a-z]+'(?:s|ve)\s+(?:been|gone|got|still|already|just|not|getting|done|finished"
     r"|stuck|jammed|broken|empty|full|ready)\b"
@@ -565,7 +614,15 @@ _STATEMENT = re.compile(
     r"|looks?|seems?)\s+(?!you\b|we\b|i\b)\w"
     # "Mia can admire them", "Sam needs the number off it": a named subject, not a command
     r"|^[a-z]+\s+(?:can|could|may|might|will|would|should|must|needs|wants|likes|loves|hates"
-    r"|says|said)\s+(?!you\b|we\b|i\b|us\b|me\b)\w"
+    r"|says|said|keeps|kept|is|was|has|hasn't|isn't|wasn't|won't|wont|doesn't|didn't)\s+"
+    r"(?!you\b|we\b|i\b|us\b|me\b)\w"
+    # "forgot it when i left", "left it on this morning", "saves us a trip": a report or a
+    # reason with its "I" or "it" dropped (a past or third-person verb is no imperative)
+    r"|^(?:forgot|forgotten|meant to|missed|spilt|spilled|broke|lost)\b"
+    r"|^(?:left|dropped)\s+(?:it|them|that|this|the|my|his|her|our|their)\b"
+    r"|^(?:saves|saving)\s+(?:us|me|you|them|him|her|a|an|the|time|money|having)\b"
+    r"|^(?:means|meaning)\s+(?:we|i|you|they|he|she|it|us|me|the|there|less|more|no|fewer)\b"
+    r"|^makes\s+(?:it|things|life|everything)\s+(?:easier|quicker|simpler|safer|better)\b"
     # "Mum says (she's freezing)", "the nurse reckons": who reports a need, its content gone
     r"|^(?:" + _SUBJECT_DETS + r"\s+)?[a-z]+\s+(?:says|said|reckons|thinks|tells me|told me"
     r"|mentioned|complained)(?:\s+(?:that|so))?$"
@@ -1055,7 +1112,10 @@ _POSITION_AHEAD = re.compile(
 _TRAILING_DEGREE = re.compile(
     r"(?<=\S)\s+(?:a (?:little )?bit|a little|a touch|a tad|slightly|a notch"
     # "open the window a crack", "pull the door to halfway": how far
-    r"|a crack|an inch|a few inches|a little way|part way|partway|halfway|half way|wide)"
+    r"|a crack|an inch|a few inches|a little way|part way|partway|halfway|half way|wide"
+    # "turn the music up louder", "turn it down quieter": the particle's own direction again
+    r"|(?<=\bup )(?:a (?:bit|little) )?(?:louder|higher|warmer|brighter)"
+    r"|(?<=\bdown )(?:a (?:bit|little) )?(?:quieter|lower|cooler|dimmer))"
     r"(?: more| less)?$"
     # "bump it up a couple of degrees", "turn it down by 2 degrees": by how much, not to what
     r"|(?<=[a-z])(?<!\bto)(?<!\bat)\s+(?:by\s+(?:\d+|a couple of|a few|one|two|three)|a couple of"
@@ -1155,6 +1215,12 @@ _VERBLESS = re.compile(
     r"^(?P<np>(?:(?:the|all the|my|our|all)\s+)?[a-z][a-z' -]*?)\s+(?P<way>on|off|up|down)"
     r"(?P<rest>\s+(?:in|on|for|at)\s+.+)?$"
 )
+# "lamb in the oven now", "coats on the hooks please": where a thing goes, with "put" unsaid
+_VERBLESS_PLACED = re.compile(
+    r"^(?P<np>(?:(?:the|all the|my|our|your|these|those)\s+)?[a-z][a-z-]*(?:\s+[a-z][a-z-]*){0,2})"
+    r"\s+(?P<prep>(?:back\s+)?(?:in|into|on|onto|in\s+to))"
+    r"\s+(?P<place>(?:the|my|our|your|his|her|their)\s+.+)$"
+)
 _VERBLESS_SETTING = re.compile(
     r"^(?:the\s+)?(volume|brightness|heat|sound)\s+(up|down)\s+on\s+(.+)$"
 )
@@ -1247,7 +1313,8 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     if " so " in text:  # "turn the cam round so it looks at the gate": what it is to face
         text = _TURNED_ROUND.sub(r"\1 \3 \2", _SO_IT_FACES.sub(" at ", text))
     text = _light_verb(text, library)
-    text = _chore_do(text, knowledge)
+    if not (text.startswith("do ") and _library_phrase(text, library)):
+        text = _chore_do(text, knowledge)  # (not "do the hoovering in the lounge": a verb)
     text = _made_for(text, knowledge)
     text = _out_of_reach(text)
     text = _AWAY_INTO.sub(r"put \1 \2 ", text)  # "tidy the iron away into the cupboard"
@@ -1318,6 +1385,10 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         )
         if best is None or score > best[0]:
             best = (score, clause)
+    if best is None and raw.endswith(("there", "here")):
+        deictic = _PARTICLE_THERE.match(raw)
+        if deictic is not None:
+            return _clause(deictic.group(1), library, knowledge)  # "let her in there"
     return None if best is None else best[1]
 
 
@@ -1352,11 +1423,23 @@ _SO_IT_FACES = re.compile(
 _TURNED_ROUND = re.compile(r"^(turn|swing|spin|twist)\s+(.+?)\s+(round|around)(?=\s+at\s)")
 # "tidy the iron away into the cupboard": putting it there (a place of its own, unlike "put away")
 _AWAY_INTO = re.compile(r"^(?:tidy|clear|store|pack|put) (.+?) away (into|in|inside|onto|on) ")
+# "tip whatever's left in the jar into the bottle", "pour what's left in the pan down the sink":
+# what is left in a container poured somewhere else is poured with the container, so it is the
+# container itself (the contents then carry its properties)
+_LEFT_IN = re.compile(
+    r"\b(?:whatever|what)(?:'s|s| is)\s+(?:left\s+|remaining\s+)?(?:over\s+)?"
+    r"(?:in|inside|at\s+the\s+bottom\s+of)\s+(?=(?:the|my|our|your|his|her|their|that|this)\s"
+    r"[^,.;!?]*?\s(?:into|onto|in\s+to|down|out\s+into)\s)",
+    re.IGNORECASE,
+)
+# "let her in there", "bring it up here": a deictic after the verb's particle adds no place
+_PARTICLE_THERE = re.compile(r"^(.+\s(?:in|out|up|down|back|over|round|through))\s+(?:there|here)$")
 # "cover the seedlings with the fleece": putting the fleece on them; "cover the bbq": its cover
 _COVER_WITH = re.compile(r"^cover (?:up |over )?(.+?) (?:with|in|using) (.+)$")
 _COVER = re.compile(r"^cover (?:up |over )?((?:the|my|our|your|that|this|those|these) .+)$")
 _DO_CHORE = re.compile(r"^do (the|my|your|our|this|that|these|those) (.+)$")
 _CHORE_KINDS = ("floor", "surface", "window", "room", "water_fixture", "fixture", "appliance")
+_DO_THING_END = re.compile(r"\s(?:between|on|in|along|around|with|under|by|near|from|at)\s")
 
 
 _POUR_SERVING = re.compile(
@@ -1411,6 +1494,16 @@ def _way_in_for(text: str, knowledge: Knowledge) -> str:
     return f"open the door for {who}"
 
 
+def _library_phrase(text: str, library: ActionLibrary) -> bool:
+    """Whether ``text`` starts with one of the library's verb phrases of three words or more
+    ("do the hoovering"), which a rewrite of its light verb must leave alone."""
+    words = tuple(text.split())
+    return any(
+        len(tokens) >= 3 and words[: len(tokens)] == tokens
+        for tokens, _ in library.verb_phrases(words[0])
+    )
+
+
 def _chore_do(text: str, knowledge: Knowledge) -> str:
     """ "Do the kitchen floor", "do the windows": cleaning a surface, a fixture or a room, the
     light verb "do" with a thing that is cleaned (not "do a little dance")."""
@@ -1418,6 +1511,11 @@ def _chore_do(text: str, knowledge: Knowledge) -> str:
     if m is None:
         return text
     kind = knowledge.classify(m.group(2))
+    # "do the weeds between the slabs with the weedkiller": the thing before its place
+    thing = knowledge.classify(_DO_THING_END.split(m.group(2), 1)[0])
+    means = knowledge.default(thing, "do_means") if thing is not None else None
+    if means is not None and isinstance(means[0], str):
+        return f"{means[0]} {m.group(1)} {m.group(2)}"  # "do the weeds": weed them
     if kind is None or not any(knowledge.is_a(kind, k) for k in _CHORE_KINDS):
         return text
     return f"clean {m.group(1)} {m.group(2)}"
@@ -1607,6 +1705,17 @@ def _verbless(text: str, library: ActionLibrary, knowledge: Knowledge) -> str:
         return f"make the {hue.group(1)} {hue.group(2)}"  # "the lounge light purple please"
     said = _VERBLESS.match(text)
     if said is None:
+        placed = _VERBLESS_PLACED.match(text)
+        if (
+            placed is not None
+            and _a_portable_thing(placed.group("np"), knowledge)
+            and not any(
+                w in _FINITE or w in _PRONOUNS or _CONTRACTED.match(w)
+                for w in placed.group("place").split()
+            )
+            and not _names_a_room(placed.group("place"), knowledge)
+        ):
+            return f"put {placed.group('np')} {placed.group('prep')} {placed.group('place')}"
         return text
     np = said.group("np")
     bare = re.sub(r"^(?:the|all the|my|our|all)\s+", "", np)
@@ -1621,6 +1730,28 @@ def _verbless(text: str, library: ActionLibrary, knowledge: Knowledge) -> str:
         return text  # "she's screaming the place down", "i haven't got my glasses on"
     verb = "put" if said.group("way") == "on" else "turn"
     return f"{verb} {np} {said.group('way')}{said.group('rest') or ''}"
+
+
+def _names_a_room(np: str, knowledge: Knowledge) -> bool:
+    """Whether a noun phrase names a room or a place ("the kitchen"): where a thing is, said of
+    it ("the towel in the kitchen"), rather than somewhere to put it."""
+    kind = knowledge.classify(re.sub(r"^(?:the|my|our|your|his|her|their)\s+", "", np))
+    return kind is not None and (knowledge.kind_of(kind) == "room" or knowledge.is_a(kind, "place"))
+
+
+def _a_portable_thing(np: str, knowledge: Knowledge) -> bool:
+    """Whether a noun phrase said before "in the …" names a known kind of thing one can put
+    somewhere (the lamb, the coats), not a person, a room, a device or a word of a statement."""
+    words = re.sub(r"^(?:the|all the|my|our|your|these|those)\s+", "", np).split()
+    if any(w in _NOT_A_THING or w in _FINITE or w in _DETERMINERS for w in words):
+        return False
+    kind = knowledge.classify(" ".join(words))
+    return (
+        kind is not None
+        and knowledge.kind_of(kind) not in ("person", "room", "animal")
+        and not knowledge.is_a(kind, "device")
+        and not knowledge.is_a(kind, "place")
+    )
 
 
 def _named_value(words: list[str], library: ActionLibrary) -> bool:
@@ -1674,9 +1805,15 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
         # "hang the towels out in the garden": a particle right after the object; one followed
         # by a noun phrase is a preposition ("put the kettle on the stove")
         # ("get the mower going on the lawn": "going" as the particle of "get … going")
+        if n == 2 and tail[0] == "in" and "in" in rest[1:]:
+            # "plug the battery in down in the bike store", "let her in over there": "in" then
+            # a direction adverb is the verb's particle, the place after it where it is done
+            k = rest.index("in", 1)
+            if k + 1 < len(rest) and rest[k + 1] in _IN_THEN_WHERE:
+                return rest[:k] + rest[k + 1 :], True
         if n == 2 and tail[0] in _PARTICLES | _RESULTATIVES | {"going"} and tail[0] in rest[1:]:
             k = rest.index(tail[0], 1)
-            if k + 1 < len(rest) and rest[k + 1] in _DETERMINERS:
+            if k + 1 < len(rest) and _opens_noun_phrase(rest[k + 1]):
                 if tail[0] == "off":
                     return rest, True  # "take the pot off the hob": "off" marks where from
                 return None
@@ -1684,6 +1821,18 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
                 return rest, True  # "get the pot out of the cupboard": "out of" marks a role
             return rest[:k] + rest[k + 1 :], True
     return None
+
+
+_IN_THEN_WHERE = frozenset(["down", "out", "up", "over", "round", "there", "here"])
+_POSSESSIVE_NAME = re.compile(r"^[a-z][a-z-]+'s$")
+_NOT_POSSESSIVE = frozenset(["it's", "that's", "there's", "what's", "he's", "she's", "who's"])
+
+
+def _opens_noun_phrase(word: str) -> bool:
+    """Whether ``word`` opens a noun phrase: a determiner or someone's ("on Priya's plate")."""
+    return word in _DETERMINERS or (
+        word not in _NOT_POSSESSIVE and _POSSESSIVE_NAME.match(word) is not None
+    )
 
 
 _PLAYER_ONTO = re.compile(
@@ -1743,6 +1892,8 @@ def _score(
         if np.text.split(" ", 1)[0] in _STRAY_PARTICLES and " " in np.text:
             score -= 2.0  # "chuck out the cake in the fridge": "out" is the verb's, not the cake's
         role_spec = spec.roles.get(role)
+        if role_spec is not None and role_spec.placed and np.near is not None:
+            score -= 2.0  # "put the mug down on the tray": on the tray is where it goes
         if (
             role_spec is not None
             and np.category is None
@@ -1844,7 +1995,7 @@ def _roles(words: list[str], spec: ActionSpec, knowledge: Knowledge) -> dict[str
         if marked is None:
             indirect = _indirect_object(chunk, spec)
             if indirect is None and "beneficiary" not in spec.roles:
-                indirect = _dative(chunk, knowledge)
+                indirect = _dative(chunk, knowledge, names="diner" in spec.roles)
             if indirect is not None:
                 target = _dative_role(spec)
                 if target is not None:
@@ -1908,11 +2059,13 @@ def _dative_role(spec: ActionSpec) -> str | None:
     with neither takes it as a plain "for me" ("pour me a glass of water")."""
     if "beneficiary" in spec.roles:
         return "beneficiary"
+    if "diner" in spec.roles:
+        return "diner"  # "pour Dad a glass of the red": whose glass it is poured for
     to = spec.roles.get("destination")
     return "destination" if to is not None and "to" in to.preps else None
 
 
-def _dative(chunk: list[str], knowledge: Knowledge) -> tuple[str, str] | None:
+def _dative(chunk: list[str], knowledge: Knowledge, names: bool = False) -> tuple[str, str] | None:
     """ "Send me the recipe", "pour Dad a glass of milk", "set me a timer": a dative after a verb
     with no beneficiary, named by a pronoun or a person word before a second noun phrase ("her"
     only where a determiner follows: "pour her a drink", not "pour her tea")."""
@@ -1924,6 +2077,17 @@ def _dative(chunk: list[str], knowledge: Knowledge) -> tuple[str, str] | None:
     kind = knowledge.canonical(first)
     if kind is not None and knowledge.kind_of(kind) == "person" and chunk[1] in _SECOND_OBJECT:
         return first, " ".join(chunk[1:])
+    if (
+        names  # a verb poured or served for someone: "pour Jamie a glass of …"
+        and kind is None
+        and chunk[1] in ("a", "an", "the", "some")
+        and first.isalpha()
+        and first not in _DETERMINERS
+        and first not in _PARTICLES
+        and first not in _NOT_BEFORE_SECOND_OBJECT
+        and knowledge.classify(first) is None
+    ):
+        return first, " ".join(chunk[1:])  # "pour Jamie a glass of …": a name nobody files
     return None
 
 

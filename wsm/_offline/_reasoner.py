@@ -95,7 +95,15 @@ _OBJECTION = re.compile(
     r"|i'm still (?:watching|playing|using|reading)\b)"
 )
 _STANDING_ACTIONS = frozenset({"keep_value"})
+# "please nobody turn the printer off tonight", "don't unplug it while I'm away": a prohibition
+# for everyone, or for a stretch of time, holds while the one who said it is out
+_STANDING_PROHIBITION = re.compile(
+    r"\b(?:nobody|no one|noone|no-one|anyone|anybody|tonight|overnight|all night|all day"
+    r"|while i'm|while im|while i am|until i|till i|til i|when i'm (?:away|out)|whilst i)\b"
+)
 _WHOLE_HOME = frozenset({"house", "home", "flat", "apartment", "place", "whole house"})
+_ELSEWHERE = frozenset({"upstairs", "downstairs", "up", "down", "there", "up there", "down there"})
+"""Places said from elsewhere ("no noise up there"): a quiet wish about another room."""
 _NEIGHBOURS = frozenset({"neighbour", "neighbours", "neighbor", "neighbors"})
 """Words for the people next door ("the neighbours' fence"), and a person's role so recorded."""
 """Words for the whole home ("keep the house quiet"): a wish about every room."""
@@ -453,7 +461,13 @@ class OfflineReasoner(Reasoner):
             frame.clause = clause
         # "bring Granny her shawl": "her" is someone the command names, so bind them first
         theirs = {r for r, np in clause.roles.items() if np.possessor == "$them"}
-        ordered = sorted(spec.roles.items(), key=lambda item: item[0] in theirs)
+        # (a role whose default reads such a role, "$owner:source", comes after it)
+        ordered = sorted(
+            spec.roles.items(),
+            key=lambda item: (
+                item[0] in theirs or (item[1].default or "").partition(":")[2] in theirs
+            ),
+        )
         for role, role_spec in ordered:
             np = clause.roles.get(role)
             if role_spec.value:
@@ -478,7 +492,14 @@ class OfflineReasoner(Reasoner):
             else:
                 # A filler is never another role's filler ("pour the cup into the cup"), and one
                 # does not enter the place one is already in.
-                taken = tuple(i for r in frame.refs.values() for i in r.ids)
+                # (a role that is where the others' contents are, "the water in the bucket" for
+                # a mix, may be the vessel holding them)
+                taken = tuple(
+                    i
+                    for r in frame.refs.values()
+                    if not (r.contents and role_spec.holds_contents)
+                    for i in r.ids
+                )
                 here = (
                     tuple(
                         x.object
@@ -522,8 +543,23 @@ class OfflineReasoner(Reasoner):
                 singular = np.text in ("it", "this", "that") and not np.other
                 if attended and singular:
                     ref = _among_attended(ref, attended, antecedents, w)
+                elif (
+                    attended
+                    and ref.status == "ambiguous"
+                    and not np.other
+                    and not np.plural
+                    and _pointed_at(np.head, clause.text)
+                ):
+                    ref = _the_one_attended(ref, attended)
                 if ref.status == "unresolved" and singular:
                     ref = self._playing(ref, role_spec.categories, w)
+                elif (
+                    ref.status == "virtual"
+                    and ref.category == "media"
+                    and "device" in role_spec.categories
+                ):
+                    # "turn the music up": the music is set on what plays it
+                    ref = self._playing(ref, _PLAYERS, w)
                 if ref.status == "ambiguous" and taken:
                     ref = _not_where_it_already_is(ref, taken, w)
                 if role_spec.made and np.pronoun is None and np.category is not None:
@@ -533,6 +569,7 @@ class OfflineReasoner(Reasoner):
                 ref.status == "virtual"
                 and role_spec.must_exist
                 and not self._in_every_room(ref)
+                and not self._supplied_here(ref, w)
                 # "send me her readings": records and media are not things to find in a room
                 and not (ref.category and self.knowledge.kind_of(ref.category) == "process")
             ):
@@ -781,6 +818,8 @@ class OfflineReasoner(Reasoner):
             return Referent("house rules", ids, status="found", plural=True) if ids else None
         if default.startswith("$owner:"):  # "Tom's room": Tom
             return self._owner(default.removeprefix("$owner:"), frame, w)
+        if default.startswith("$holder:"):  # "grab the bottles out of the steriliser"
+            return self._holder(frame.bindings.get(default.removeprefix("$holder:")), w)
         if default.startswith("$room:"):  # the room the role's filler is in, however deep
             room = self._room_of(frame.bindings.get(default.removeprefix("$room:")), w)
             place = w.entity(room) if room is not None else None
@@ -972,6 +1011,17 @@ class OfflineReasoner(Reasoner):
         found = self.knowledge.default(ref.category, "part_of_every_room") if ref.category else None
         return found is not None and found[0] is True
 
+    def _supplied_here(self, ref: Referent, w: WorldState) -> bool:
+        """Whether a kind of thing with no entity of its own comes from a fixture here (water
+        from the sink or a tap: "chuck some water in the pan"), so the kind stands in for it."""
+        found = self.knowledge.default(ref.category, "supplied_by") if ref.category else None
+        if found is None or not isinstance(found[0], list | tuple):
+            return False
+        sources = tuple(str(c) for c in found[0])
+        return any(
+            any(self.knowledge.is_a(e.category or e.id, c) for c in sources) for e in w.entities()
+        )
+
     def _dose(self, word: str, w: WorldState | None = None) -> dict[str, str]:
         """The params a dose word binds: "evening" the evening dose, recorded as given or not
         (``dose_given``, ``dose_compartment``); "after-tea" also the meal it follows; a clock
@@ -1055,6 +1105,20 @@ class OfflineReasoner(Reasoner):
             if len(found) == 1 and found[0] not in out:
                 out.append(found[0])
         return out
+
+    def _holder(self, entity_id: str | None, w: WorldState) -> Referent | None:
+        """The device that the filler is directly in or on: the machine a bottle is fetched
+        from, whether or not "out of the steriliser" was said (a cupboard or a room is none)."""
+        if entity_id is None:
+            return None
+        for r in w.relations(subject=entity_id):
+            if r.relation not in _WITHIN:
+                continue
+            holder = w.entity(r.object)
+            if holder is None or holder.kind != "device":
+                return None
+            return Referent(holder.label, [holder.id], status="found")
+        return None
 
     def _room_of(self, entity_id: str | None, w: WorldState) -> str | None:
         seen: set[str] = set()
@@ -1206,7 +1270,7 @@ class OfflineReasoner(Reasoner):
         for pre in self.library.preconditions(f.clause.action):
             out.extend(self._instantiate(pre, f, w))
         if others and self.library.multi_user is not None:
-            mine = self._effects(f)
+            mine = _through_plugs(self._effects(f), w)
             relevant = [
                 o for o in others if any(e.entity in {m.entity for m in mine} for e in o.effects)
             ]
@@ -1497,6 +1561,27 @@ class OfflineReasoner(Reasoner):
             and (not spec.relations or r.relation in spec.relations)
             and (not spec.inward or r.object == bound)
         }
+        if spec.on_support:
+            # "light the candles on the sill", the curtains hanging over the sill: what is by
+            # the surface each filler stands on is by the filler too
+            anchors = [bound] if bound else (anchor.ids if anchor is not None else [])
+            supports = {
+                r.object
+                for a in anchors
+                for r in w.relations(subject=a, relation="located_in")
+                if self._room_of(r.object, w) != r.object
+            }
+            related |= {
+                r.object if r.subject in supports else r.subject
+                for r in w.relations()
+                if r.relation != "located_in" and (r.subject in supports or r.object in supports)
+            }
+            if not bound:
+                related |= {
+                    r.object if r.subject in anchors else r.subject
+                    for r in w.relations()
+                    if r.relation != "located_in" and (r.subject in anchors or r.object in anchors)
+                }
         if spec.same_room:
             # "turn off the downstairs lights" with Grandpa in the kitchen: whoever shares a
             # room with any of the fillers, where the speaker is not there to see them
@@ -1699,7 +1784,12 @@ class OfflineReasoner(Reasoner):
                     # they are, if anything; else what the conversation is about
                     unnamed = self._bind(index, clause, w, speaker, [], ())
                     said = self._quiet_asked(unnamed, frames, w) or said
+                elif said and _quieter(said) and "theme" in frame.bindings:
+                    # "keep the nursery quiet": whatever this command makes louder in there
+                    said = self._quiet_asked(frame, frames, w) or said
                 said = said or self._quiet_asked(frame, frames, w)
+                if clause.negated and _STANDING_PROHIBITION.search(text.lower()):
+                    standing = True  # "nobody turn it off tonight": it holds while they are out
                 if clause.action in _STANDING_ACTIONS and not clause.negated:
                     # "keep the heating at 19": it stays on, whoever asks while they are away
                     standing = True
@@ -1823,11 +1913,16 @@ class OfflineReasoner(Reasoner):
         np = other.clause.roles.get("theme")
         if "theme" in other.bindings:
             named = w.entity(other.bindings["theme"])
-            if named is None or self.knowledge.kind_of(named.category) != "room":
+            if named is not None and self.knowledge.is_a(named.category, "house"):
+                where = set()  # "keep the house quiet", the house in the scene: everywhere
+            elif named is None or self.knowledge.kind_of(named.category) != "room":
                 return []
-            where = {named.id}  # "keep the hallway quiet": quiet asked for there
-        elif np is not None and np.category is None and np.head in _WHOLE_HOME:
-            where = set()  # "keep the house quiet": quiet asked for everywhere
+            else:
+                where = {named.id}  # "keep the hallway quiet": quiet asked for there
+        elif np is not None and np.category is None and np.head in _WHOLE_HOME | _ELSEWHERE:
+            # "keep the house quiet": quiet asked for everywhere; "no noise up there", said
+            # from another room: somewhere else, so wherever the noise would be
+            where = set()
         view = KnowledgeView(w, self.knowledge)
         out = []
         for f in frames:
@@ -1841,6 +1936,12 @@ class OfflineReasoner(Reasoner):
                 and (found := view.fact(t, "loud")) is not None
                 and found.value is True
             ]
+            # "hoover the nursery": the machine is heard where it works, not where it docks
+            worked = {
+                room
+                for r, b in f.bindings.items()
+                if r != "instrument" and isinstance(b, str) and (room := self._room_of(b, w))
+            }
             for mine in self._effects(f):
                 entity = w.entity(mine.entity)
                 if entity is None or mine.negated or mine.value in (False, "off", "lower"):
@@ -1854,6 +1955,7 @@ class OfflineReasoner(Reasoner):
                 elif not loud and tools:
                     for t in tools:
                         rooms = {r.object for r in w.relations(subject=t, relation="located_in")}
+                        rooms |= worked
                         if not where or rooms & where or self._opens_onto(rooms, where, w):
                             out.append(mine.model_copy(update={"negated": True}))
                             break
@@ -2263,6 +2365,26 @@ def _among_attended(
     return Referent("thing", things, status="ambiguous", filter=flt)
 
 
+_PLAYERS = ("speaker", "tv", "radio")
+"""Kinds of device that play music or a show: what "turn the music up" sets."""
+
+
+def _pointed_at(head: str, text: str) -> bool:
+    """Whether the words single the thing out by pointing: "that flute", "this red one"."""
+    pointing = rf"\b(?:that|this)\s+(?:[a-z'-]+\s+){{0,2}}{re.escape(head)}\b"
+    return re.search(pointing, text) is not None
+
+
+def _the_one_attended(ref: Referent, attended: tuple[str, ...]) -> Referent:
+    """ "Pour it into that flute", three flutes on the counter and the robot attending to one
+    (pointed at, just offered): that one, as the one in view; none or several of them attended
+    leaves the question."""
+    picked = [i for i in ref.ids if i in attended]
+    if len(picked) != 1:
+        return ref
+    return Referent(ref.noun, picked, ref.category, status="found")
+
+
 def _inherit_failed_antecedents(frames: list[_Frame]) -> None:
     """ "Take the mince out of the freezer and pop it in the fridge", with no mince: the "it" of
     a later step is the thing an earlier step could not find or pick out. That step already asks
@@ -2284,6 +2406,21 @@ def _uncertainty(context: InteractionContext) -> float:
         if cue.speaker == context.speaker and cue.cue in _CUE_UNCERTAINTY:
             keep *= 1.0 - _CUE_UNCERTAINTY[cue.cue] * cue.confidence
     return 1.0 - keep
+
+
+def _through_plugs(effects: list[Effect], w: WorldState) -> list[Effect]:
+    """Switching a plug or socket off switches off what is plugged into it: "switch the printer
+    plug off" turns the printer off too, so someone's "don't turn the printer off" is about it."""
+    if not any(e.attribute == "power" and e.value == "off" and not e.negated for e in effects):
+        return effects
+    out = list(effects)
+    for e in effects:
+        if e.attribute == "power" and e.value == "off" and not e.negated:
+            out.extend(
+                e.model_copy(update={"entity": r.subject})
+                for r in w.relations(obj=e.entity, relation="plugged_into")
+            )
+    return out
 
 
 def _effect(effect: EffectSpec, entity: str, bindings: dict[str, Any]) -> Effect:

@@ -185,6 +185,12 @@ def resolve(
         if len(others) == 1:
             return Referent(np.text, others, "person", status="found")
         return Referent(np.text, [], "person", status="ambiguous" if others else "unresolved")
+    if np.category is None and np.near is None and np.text in knowledge.storeys:
+        # "no hoovering upstairs": the rooms usually on that storey (the landing, the bedrooms)
+        usual = set(knowledge.storeys[np.text])
+        rooms = sorted(e.id for e in world.entities() if e.kind == "room" and _words_of(e) & usual)
+        if rooms:
+            return Referent(np.text, rooms, "room", status="found", plural=len(rooms) > 1)
     kin = _kin_of_speaker(np, world, knowledge, speaker)
     if kin is not None:
         return kin
@@ -218,7 +224,15 @@ def resolve(
             return by_name  # "the cupboard under the sink" is what is called so, place and all
     if np.near is not None:
         anchor = resolve(np.near, world, knowledge, speaker=speaker, antecedents=antecedents)
-        if np.category and knowledge.is_a(np.category, "substance") and anchor.ids:
+        if (
+            np.category
+            and anchor.ids
+            and (
+                knowledge.is_a(np.category, "substance")
+                # "the leftovers on the plates": a word for whatever the thing holds
+                or knowledge.default(np.category, "names_contents") is not None
+            )
+        ):
             # "the coffee in the blue mug" is the blue mug, asked for for its coffee
             return replace(
                 anchor, noun=np.head, category=np.category, contents=True, assumed_contents=True
@@ -391,6 +405,16 @@ def resolve(
         ]
         if alike is not None and found:
             flt, candidates, np = alike, found, replace(np, category=kind, plural=True)
+    if not candidates and np.head in knowledge.senses and not np.conjuncts:
+        # "the barbie" with no doll here: the barbecue, the word's other everyday sense
+        for kind in knowledge.senses[np.head]:
+            alike = flt.model_copy(update={"categories": (kind,)})
+            found = [
+                e for e in matching_entities(alike, view, knowledge) if e.kind not in _NON_REFERENTS
+            ]
+            if found:
+                flt, candidates, np = alike, found, replace(np, category=kind)
+                break
     if not candidates and np.category is not None:
         # "the sellotape": a roll of "adhesive tape" whose name ("clear tape") says the kind
         kinds = [
@@ -466,6 +490,10 @@ def resolve(
         if in_name:
             candidates = in_name
             flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in in_name))})
+    if not candidates and np.pronoun is None and not np.conjuncts:
+        served = _served_on(np, world, exclude)
+        if served is not None:
+            return Referent(np.text, [served], np.category, "found", contents=True)
     owned_part = np.category is not None and (
         (d := knowledge.default(np.category, "part_of_owner")) is not None and d[0] is True
     )
@@ -1205,7 +1233,15 @@ def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Refer
         antecedents = things or antecedents
     if antecedents:
         return Referent(np.text, [antecedents[0]], status="found")
+    if np.pronoun in _HELD_PRONOUNS or np.text in _HELD_PRONOUNS:
+        # "put that down", nothing named before: what the robot is known to be holding
+        held = world.value("robot", "holding")
+        if isinstance(held, str) and world.entity(held) is not None:
+            return Referent(np.text, [held], status="found")
     return Referent(np.text, [], status="unresolved")
+
+
+_HELD_PRONOUNS = frozenset({"it", "that", "this"})
 
 
 def _plurals(word: str) -> list[str]:
@@ -1215,6 +1251,41 @@ def _plurals(word: str) -> list[str]:
         return []
     stems = [word] if not word.endswith("s") else list(singulars(word))
     return [f"{stem}{end}" for stem in stems for end in ("s", "es") if f"{stem}{end}" != word]
+
+
+def _served_on(np: NounPhrase, world: WorldState, exclude: tuple[str, ...]) -> str | None:
+    """ "Tom's nut roast", "the carrots" with no such thing on its own: the one plate, bowl or
+    dish whose recorded contents list it (and, where someone's is said, that is theirs by its
+    name or owner); none or several: ``None``."""
+    words = [w for w in np.text.split() if not w.endswith(("'s", "s'")) and w not in ("the", "a")]
+    if not words:
+        return None
+    said = " ".join(words)
+    forms = {said, *(f"{' '.join(words[:-1])} {s}".strip() for s in singulars(words[-1]))}
+    spelled = "|".join(re.escape(f) for f in sorted(forms, key=len, reverse=True))
+    pattern = re.compile(rf"(?<![a-z])(?:{spelled})(?![a-z])")
+    whose = np.possessor if np.possessor and not np.possessor.startswith("$") else None
+    found = []
+    for fact in world.facts():
+        if fact.attribute != "contains" or fact.absent or fact.entity in exclude:
+            continue
+        value = fact.value
+        text = ", ".join(map(str, value)) if isinstance(value, list) else value
+        if not isinstance(text, str) or not pattern.search(text.lower()):
+            continue
+        holder = world.entity(fact.entity)
+        if holder is None or holder.kind in _NON_REFERENTS or holder.kind == "person":
+            continue
+        if whose is not None:
+            owner = world.value(holder.id, "owner")
+            named = f"{whose}'s" in holder.name.lower().split() or (
+                isinstance(owner, str) and owner.lower() == whose
+            )
+            if not named:
+                continue
+        if holder.id not in found:
+            found.append(holder.id)
+    return found[0] if len(found) == 1 else None
 
 
 _ALONE_CUES = frozenset(["side", "sides"])
