@@ -992,6 +992,25 @@ class KnowledgeView:
         found = memo[key] = self._fact(entity_id, attribute)
         return found
 
+    def _read_by_holder(self, entity: Entity, attribute: str) -> Fact | None:
+        """A dock's or base station's reading about the thing it serves, keyed by the thing's
+        own word ("controller_battery_pct" on the controller dock): the thing's reading."""
+        words = {
+            w
+            for text in (entity.category, entity.name)
+            if text
+            for w in re.findall(r"[a-z]+", text.lower())
+            if len(w) > 2
+        }
+        for device in self._world.entities():
+            if device.kind != "device" or device.id == entity.id:
+                continue
+            for word in words:
+                found = self._world.fact(device.id, f"{word}_{attribute}")
+                if found is not None and not found.absent:
+                    return found.model_copy(update={"entity": entity.id, "attribute": attribute})
+        return None
+
     def _fact(self, entity_id: str, attribute: str) -> Fact | None:
         observed = self._world.fact(entity_id, attribute)
         if observed is not None and not observed.absent:
@@ -1004,6 +1023,10 @@ class KnowledgeView:
         if spelled is not None:
             return spelled
         entity = self._world.entity(entity_id)
+        if attribute in _HOLDER_READINGS and entity is not None:
+            held = self._read_by_holder(entity, attribute)
+            if held is not None:
+                return held
         if entity is None:
             if (observed is None or observed.absent) and entity_id in self.knowledge.categories:
                 # a virtual referent ("mix it with water" and no water in view) is its category
@@ -1102,11 +1125,22 @@ class KnowledgeView:
         if entity.name:  # a name that says a narrower kind says more ("petrol lawnmower")
             category = self.knowledge.narrower(category, entity.name) or category
         found = self.knowledge.default(category, attribute)
+        if found is None and entity.name and entity.category:
+            # a "glass food container" named "glass dish": where the category says nothing, the
+            # kind its name says does (a dish is no sealed box), if it is a thing of that kind
+            named = self.knowledge.classify(entity.name.lower())
+            if named is not None and named != category:
+                broad = self.knowledge.lineage(category)[1:2]
+                if broad and broad[0] not in _TOO_BROAD and self.knowledge.is_a(named, broad[0]):
+                    found = self.knowledge.default(named, attribute)
         if found is None:
             return observed
         return _default_fact(entity_id, attribute, *found)
 
 
+_HOLDER_READINGS = frozenset(["battery_pct", "battery_level", "battery_percent", "docked"])
+"""Readings a dock or charger may report for the thing it holds, under the thing's word."""
+_TOO_BROAD = frozenset(["object", "thing", "device", "appliance", "entity", "place", "person"])
 _MIXTURE_SPLIT = re.compile(r"\s*(?:,|\bwith\b|\band\b|\bplus\b|&)\s*")
 
 

@@ -250,6 +250,24 @@ def split_speakers(text: str) -> list[tuple[str | None, str]]:
 def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInstruction:
     """Parse an utterance into clauses (one per command)."""
     clean = library.respell(normalise(text))
+    if clean[:1] in _WAKE_FIRST and (wake := _WAKE_WORD.match(clean)) is not None:
+        rest = clean[wake.end() :]
+        if wake.group(0).rstrip()[-1:] in ",:!" or _says_a_command(rest, library):
+            clean = rest  # "alexa-bot turn the speaker up", "hey google, lights off": who is told
+    if "volume" in clean and (_FULL_VOLUME_ON.search(clean) or _VOLUME_WAY_ON.search(clean)):
+        # "max volume on the speaker", "turn the volume all the way up on the tv": the thing
+        # whose volume goes up, all the way
+        clean = _FULL_VOLUME_ON.sub(r"\1turn \2 all the way up", clean)
+        clean = _VOLUME_WAY_ON.sub(r"turn \3 all the way \2", clean)
+    if "put " in clean and _SCREEN_ON.search(clean):
+        # "put the telly on the xbox": the input it shows, not the telly set on top of it
+        clean = _screen_inputs(library).sub(lambda m: _to_input(m, knowledge), clean)
+    if "plug " in clean and _PLUG_IN_WHERE.search(clean):
+        # "plug my charger in by my bed": into the socket there; where it is plugged in is how
+        clean = _PLUG_IN_WHERE.sub(r"plug in \1", clean)
+    if " and " in clean and _WE_PAIR.search(clean):
+        # "me and kai wanna play", "my sister and i want to watch": a pair who speaks, "we"
+        clean = _WE_PAIR.sub(r"\1we", clean)
     if _PLACE_DEGREE_CUE.search(clean):
         # "right up against the rack", "just next to the door": how close, not part of the thing
         clean = _PLACE_DEGREE.sub("", clean)
@@ -298,6 +316,10 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
                 bare, stripped = _strip_polite(part, library)
                 if _is_statement(part) or _is_statement(bare):
                     mentions.extend(_mentions(part, knowledge))
+                    if clauses and _REMARK_PLACE_CUE.search(bare):
+                        # "heat the pie? 4 mins in the microwave should do it": where or with
+                        # what, said after the command, fills its empty role
+                        clauses[-1] = _fill_from_remark(clauses[-1], bare, library, knowledge)
                     continue
                 if _is_remark(bare, stripped, library, knowledge) or (
                     clauses and len(bare.split()) <= 2 and _only_adjectives(bare, knowledge)
@@ -308,6 +330,10 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
                     remarks.append(part)
                     if not clauses:  # a remark after the command is no antecedent of its "it"
                         mentions.extend(_mentions(bare, knowledge))
+                    elif _REMARK_PLACE_CUE.search(bare):
+                        # "heat the pie? 4 mins in the microwave should do it": where or with
+                        # what, said in a remark after the command, fills its empty role
+                        clauses[-1] = _fill_from_remark(clauses[-1], bare, library, knowledge)
                     continue
                 if _is_topic(bare, library, knowledge):
                     topics.append(part)  # "the old milk - can you bin it?": what "it" is
@@ -333,10 +359,100 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
             unmapped.extend(remarks)
     if topics and not any(np.pronoun in _PRONOUNS for c in clauses for np in c.roles.values()):
         unmapped.extend(topics)  # a noun phrase nothing later refers back to: asked about
+    for k in range(1, len(clauses)):
+        if clauses[k - 1].action in _MAKES_A_RECORD and not clauses[k - 1].negated:
+            _the_record_made(clauses[k], knowledge)
     for clause in clauses:
         if clause.purpose is None and purposes:
             clause.purpose = purposes[0]
     return ParsedInstruction(clauses, purposes, unmapped, mentions)
+
+
+_MAKES_A_RECORD = frozenset(["record"])
+"""Actions whose result is a new thing (a photo, a video): what a following "it" means."""
+
+
+def _the_record_made(clause: Clause, knowledge: Knowledge) -> None:
+    """ "take a pic of sam and send it to the chat": "it" is the photo just taken, not Sam."""
+    for role, np in clause.roles.items():
+        if np.pronoun in ("it", "them", "that", "this") and not np.other:
+            plural = np.pronoun == "them"
+            clause.roles[role] = noun_phrase("photos" if plural else "photo", knowledge)
+            return
+
+
+_FULL_VOLUME_ON = re.compile(
+    r"(^|[,.;!?]\s*|\bplease\s+|\band\s+)(?:(?:max|maximum|full|top)\s+volume|volume\s+(?:to\s+|on\s+)?"
+    r"(?:max|maximum|full|the max))\s+(?:on|for|in)\s+((?:the |my |our |[a-z]+'s )?[a-z0-9' -]+?)"
+    r"(?=$|[,.;!?]| please| pls| thanks| now)"
+)
+_VOLUME_WAY_ON = re.compile(
+    r"\b(?:turn|crank|put|whack|bump)\s+(?:the\s+)?(volume|sound)\s+(?:all the way|right|fully)\s+"
+    r"(up|down)\s+(?:on|for|in)\s+((?:the |my |our |[a-z]+'s )?[a-z0-9' -]+?)"
+    r"(?=$|[,.;!?]| please| pls| thanks| now)"
+)
+_SCREEN = r"(?:tv|telly|television|screen|projector|monitor)"
+_SCREEN_ON = re.compile(r"\bput (?:the |my |our )?(?:[a-z]+ )?" + _SCREEN + r" on ")
+_INPUTS: dict[int, re.Pattern[str]] = {}
+
+
+def _screen_inputs(library: ActionLibrary) -> re.Pattern[str]:
+    """ "put X on Y" where X is a screen and Y one of the inputs the library names."""
+    found = _INPUTS.get(id(library))
+    if found is None:
+        spec = library.settings.get("input")
+        names = sorted(spec.values if spec else (), key=len, reverse=True)
+        words = "|".join(re.escape(n) for n in names) or "(?!)"
+        found = _INPUTS[id(library)] = re.compile(
+            r"\bput ((?:the |my |our )?(?:[a-z]+ )?"
+            + _SCREEN
+            + r") on (?:to )?((?:the )?(?:"
+            + words
+            + r"))\b"
+        )
+    return found
+
+
+def _to_input(m: re.Match[str], knowledge: Knowledge) -> str:
+    """A thing one could set a screen on (a console, a box) or an HDMI port; a title ("put the
+    telly on netflix") is still something to play on it."""
+    value = m.group(2).removeprefix("the ")
+    if knowledge.canonical(value) is None and not value.startswith(("hdmi", "av")):
+        return m.group(0)
+    return f"switch {m.group(1)} to {m.group(2)}"
+
+
+_PLUG_IN_WHERE = re.compile(
+    r"\bplug ((?:the |my |his |her |our |their |your |[a-z]+'s )?[a-z0-9' -]+?) in"
+    r"(?: (?:by|next to|beside|near|at|behind|under|over by|down by|up by|on)"
+    r" (?:the |my |his |her |our |their |your |[a-z]+'s )?[a-z' -]+?)?(?=$|[,.;!?]| and | so | for"
+    r" | please| pls| thanks)"
+)
+_WE_PAIR = re.compile(
+    r"(^|[,.;!?]\s*|\b(?:cos|cause|because|so|as|coz)\s+)(?:(?:me|i) and (?:my |our |the )?"
+    r"[a-z]+|(?:my |our |the )?[a-z]+ and (?:me|i))(?=\s+(?:want|wanna|need|are|were|have|will"
+    r"|would|can|could|going|gonna|like|'d|'re|re|wanted|fancy|both)\b)"
+)
+# a wake word or the assistant's name said first ("alexa-bot", "hey siri,", "ok google"): whom
+# the request is said to, no part of it
+_WAKE_WORD = re.compile(
+    r"^(?:(?:hey|hi|ok|okay|yo|oi)\s+)?(?:alexa|siri|google|cortana|bixby|jarvis|computer"
+    r"|[a-z]+-?bot|robo|robbie|robot)(?:-?bot)?\s*[,:!]?\s+(?=\S)"
+)
+_WAKE_FIRST = frozenset("abcghjkorsy")
+
+
+def _says_a_command(text: str, library: ActionLibrary) -> bool:
+    """Whether ``text`` opens with a verb the library knows or a polite prefix."""
+    first = text.split(" ", 1)[0]
+    if first in _VERBLESS_OPENERS:
+        return True  # "alexa, max volume on the speaker", "hey google lights off"
+    return _base(first) in library.verb_heads() or bool(library.polite_prefixes(first))
+
+
+_VERBLESS_OPENERS = frozenset(
+    ["max", "full", "volume", "lights", "light", "music", "heating", "lamp", "tv", "telly"]
+)
 
 
 _DENIED_CUE = re.compile(r"\bnot (?:to|allowed)\b|n't (?:allowed|have)\b|\bcannot have\b|^no ")
@@ -409,10 +525,17 @@ _TOLD_MESSAGE = re.compile(
 # "the pie mum left in the fridge", "the soup you made": who left or made a thing, said after
 # it, is no part of its name (only before a place or a time, so "tell mum i left" is kept)
 _REDUCED_RELATIVE = re.compile(
-    r"(?<=[a-z])\s+(?:i|you|he|she|they|we|mum|mom|mam|dad|nan|nana|gran|granny|grandma|grandad"
-    r"|grandpa|someone|somebody)(?:'ve|\s+have|\s+had)?\s+(?:just\s+|already\s+)?(?:left|made"
+    r"(?<=[a-z])\s+(?:(?:my|your|our|his|her|their)\s+(?=\w+\s+(?:brought|made|left|sent|dropped"
+    r"|cooked|baked|bought)\b))?"
+    r"(?:i|you|he|she|they|we|mum|mom|mam|dad|nan|nana|gran|granny|grandma|grandad"
+    r"|grandpa|someone|somebody"
+    # "the cottage pie margaret dropped off?": any one-word name as who brought it
+    r"|(?!(?:is|was|were|are|be|been|and|or|not|to|it|that|this|the|a|an|then|now|just|off|on"
+    r"|in|out|up|down|over|away|back)\b)[a-z]+)"
+    r"(?:'ve|\s+have|\s+had)?\s+(?:just\s+|already\s+)?(?:left|made"
     r"|bought|brought|cooked|got|ordered|sent|saved|dropped off|queued|uploaded|printed|sliced"
-    r"|set up)(?=\s+(?:in|on|at|for|by|there|here|yesterday|earlier|last|this|today)\b"
+    r"|set up|baked)(?:\s+(?:round|over|by|in))?"
+    r"(?=\s+(?:in|on|at|for|by|there|here|yesterday|earlier|last|this|today)\b"
     # "the phone stand print i just sent, thx": the sentence or a sign-off goes on after it
     r"|\s*[,.!?;]|$)"
 )
@@ -560,6 +683,11 @@ _STATEMENT = re.compile(
     r"|^it(?:'\w+|\s+\w+s)\b"
     r"|^(?:the|my|our|your|his|her|their|(?!let's)[a-z]+'s)\s+[\w-]+(?:\s+\w+)?\s+(?:is|are|was"
     r"|were|has|have)\b"
+    # "this dressing is driving me mad", "that cough is getting worse": a demonstrative subject
+    r"|^(?:this|that|these|those)\s+[\w-]+(?:\s+\w+)?\s+(?:is|are|was|were|has|have|keeps)\s+"
+    r"(?:\w+ing|so|really|still|getting|been|gone|driving|killing|doing)\b"
+    r"|^(?:the|my|our|your|his|her|their|(?!let's)[a-z]+'s)\s+[\w-]+(?:\s+\w+)?\s+(?:is|are|was"
+    r"|were|has|have)\b"
     # "my tea's gone cold", "the bagel's stuck in the toaster", "that chicken's been in for ages"
     r"|^" + _SUBJECT_DETS + r"\s+(?:\w+\s+)?\w+'(?:s|re|ve|ll|d)\s+(?:been|gone|got|stuck|still"
     r"|already|just|not|going|getting|done|finished|ready|cold|hot|empty|full|broken|in|on|off"
@@ -610,7 +738,7 @@ _STATEMENT = re.compile(
     r"|upstairs|downstairs|outside|(?:coming|arriving|sleeping|napping|resting|working|waiting)"
     r"(?=$|\s+(?:in|on|at|over|round|up|now|soon|home|here|upstairs|downstairs)\b))"
     # "two minutes should do it", "that will be enough" (not "… would you", a tag question)
-    r"|^" + _SUBJECT_DETS + r"(?:\s+\w+){0,2}\s+(?:should|will|would|must|might|ought|needs?"
+    r"|^" + _SUBJECT_DETS + r"(?:\s+\w+){0,4}\s+(?:should|will|would|must|might|ought|needs?"
     r"|looks?|seems?)\s+(?!you\b|we\b|i\b)\w"
     # "Mia can admire them", "Sam needs the number off it": a named subject, not a command
     r"|^[a-z]+\s+(?:can|could|may|might|will|would|should|must|needs|wants|likes|loves|hates"
@@ -745,6 +873,14 @@ _DROPPED_SUBJECT = re.compile(
     # "need to check the meter", "got to be off by six": what the speaker must do, "I" dropped
     r"|(?:need|have|got|trying|hoping|meant|supposed)\s+to(?=\s+(?!you\b|u\b)\w)"
     r"|gotta(?=\s+(?!you\b|u\b)\w)"
+    # "…, let me have a look at the stitches", "let me see it": what the speaker will do after
+    r"|let me\s+(?:have a (?:look|peek|peep|squint|gander|see)|see|look|check|take a look)\b"
+    # "…, need the loo", "…, bursting for a wee", "…, need a sit down": a bodily need, "I" dropped
+    r"|(?:need|needs|bursting for|busting for)\s+(?:the|a|an|my)\s+(?:loo|toilet|bathroom|lav"
+    r"|wee|pee|poo|sit down|sit-down|lie down|lie-down|rest|nap|breather|kip|minute|sec)$"
+    # "…, the grandkids left crumbs everywhere": what someone did, a past verb and its object
+    r"|(?:the|my|our|his|her|their)\s+(?:\w+\s+)?\w+\s+(?:left|made|dropped|spilt|spilled"
+    r"|tracked|trod|walked|knocked)\s+(?:\w+\s+)?(?:everywhere|all over|on|in|over|across)\b"
     # "…, two sugars", "…, milk no sugar", "…, no ice": how a drink or dish is to come
     r"|(?:(?:white|black|milky|strong|weak|with|without|no|one|two|three|extra|just|a splash of"
     r"|a dash of|a drop of|lots of|plenty of|easy on the|hold the|and)\s+)+"
@@ -819,6 +955,37 @@ def _is_topic(part: str, library: ActionLibrary, knowledge: Knowledge) -> bool:
     ):
         return False
     return not noun_phrase(part, knowledge).conjuncts
+
+
+_MID_DURATION = re.compile(
+    r"\s+for\s+(?:about\s+|around\s+|roughly\s+|another\s+)?(?:\d+|a couple of|a few|one|two"
+    r"|three|four|five|ten|fifteen|twenty|thirty|half an?|an?)\s+(?:more\s+)?(?:mins?|minutes?"
+    r"|secs?|seconds?|hours?|hrs?)(?=\s+(?:in|on|inside|under|at)\s+(?:the|my|your|our)\s)"
+)
+_REMARK_PLACE_CUE = re.compile(r"\b(?:in|on|inside|with|using)\s+(?:the|my|your|our)\s")
+_REMARK_PLACE = re.compile(r"\b(in|on|inside|with|using)\s+((?:the|my|your|our)\s+[\w' -]+)")
+
+
+def _fill_from_remark(
+    clause: Clause, remark: str, library: ActionLibrary, knowledge: Knowledge
+) -> Clause:
+    """``clause`` with an empty prepositional role filled from a remark said after it ("… 4
+    mins in the microwave should do it" names where to heat): only a role the remark marks with
+    one of its prepositions, by a thing of one of the role's categories."""
+    action = library.actions.get(clause.action)
+    if action is None or clause.negated:
+        return clause
+    for match in _REMARK_PLACE.finditer(remark):
+        prep = match.group(1)
+        for role, spec in action.roles.items():
+            if spec.object or role in clause.roles or prep not in spec.preps:
+                continue
+            for np in _mentions(match.group(2), knowledge):
+                if np.category is not None and any(
+                    knowledge.is_a(np.category, c) for c in spec.categories
+                ):
+                    return replace(clause, roles={**clause.roles, role: np})
+    return clause
 
 
 def _is_remark(part: str, stripped: bool, library: ActionLibrary, knowledge: Knowledge) -> bool:
@@ -897,6 +1064,15 @@ def _clauses(sentence: str, library: ActionLibrary, knowledge: Knowledge) -> lis
         after_serial, serial = serial, False
         described = out and _is_statement(out[-1]) and _only_adjectives(stripped, knowledge)
         carries = out and _continues_noun_phrase(stripped, library, knowledge)
+        if (
+            not carries
+            and out
+            and separator.strip() == "and"
+            and " " not in stripped
+            and out[-1].rsplit(" ", 1)[-1] in _OBJECT_PRONOUNS
+            and not _starts_with_verb(stripped, library)
+        ):
+            carries = True  # "a pic of me and sam": a second person, no second command
         if carries and "," in separator and len(stripped.split()) == 1:
             # "get the pan going, empty": a state said after a comma, not another thing
             carries = not (
@@ -933,6 +1109,7 @@ def _another_switch(before: str, piece: str) -> bool:
     )
 
 
+_OBJECT_PRONOUNS = frozenset(["me", "him", "her", "us", "them", "you"])
 _SERIAL_VERBS = frozenset(["go", "come", "nip", "pop", "run", "hurry", "try", "go on", "quickly"])
 """A motion verb before "and" + a verb ("go and fetch it"): how the next command is said."""
 
@@ -1240,6 +1417,16 @@ _MADE_A_COLOUR = re.compile(
     r"((?: for| so| in order)\b.*)?$"
 )
 _KEPT_FOR = re.compile(r" for (?:me|us|him|her|them)$")
+_SHUT_IN = re.compile(
+    r"^(?:shut|close|lock) (?:the |my |our |all the |all of the )?(?P<who>[a-z][a-z -]*?)"
+    r" (?:in|up|away)(?: for the night| for the evening| tonight| now)?$"
+)
+# "keep the dogs out of the house this morning", "leave the cat outside for now": let nobody in
+_KEEP_OUT = re.compile(
+    r"^(?:keep|leave) (?P<np>(?:the|my|our|those|these|them|him|her|it)\b[\w' -]*?)"
+    r" (?:out|outside|outdoors)(?: of (?:the |this |my |our )?(?:house|home|here|kitchen|indoors))?"
+    r"(?:\s+(?:this|for|until|till|today|tonight|while)\b.*)?$"
+)
 _SIGN_OFF = re.compile(
     r"(?:\s*,?\s*\b(?:please|pls|plz|lol|lmao|haha|x|xx|xxx|thanks|thank you|cheers|ta|thx))+\s*$"
 )
@@ -1260,6 +1447,14 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         scheduled = None  # "have the plumber come on at 3" is no device's schedule
     if (stays := _STAYS.match(text)) is not None:
         text = f"keep {stays.group('np')} {stays.group('rest')}"
+    if text.startswith(("keep ", "leave ")) and (out := _KEEP_OUT.match(text)) is not None:
+        text = f"don't let {out.group('np')} in"  # "keep the dogs out of the house": a prohibition
+    if text.startswith(("shut ", "close ", "lock ")) and (shut := _SHUT_IN.match(text)) is not None:
+        # "shut the chooks in", "lock the ponies up for the night": close the house they live in
+        kind = knowledge.canonical(shut.group("who"))
+        housed = knowledge.default(kind, "housed_in") if kind is not None else None
+        if housed is not None and isinstance(housed[0], str):
+            text = f"close the {housed[0]} door"
     says = _WHAT_IT_SAYS.match(text)
     subject = says.group(2) if says is not None else ""
     # what someone said is not something written
@@ -1269,6 +1464,9 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         written = subject if " " in subject else "it"
         text = f"read {written} to {says.group(1)}"
     text = _POSITION_AHEAD.sub(r"\1 \3 \2", text)  # "the pot on the left off the heat"
+    if " for " in text and "timer" not in text:
+        # "heat the pie for 4 mins in the microwave": how long, said before where
+        text = _MID_DURATION.sub("", text)
     while (when := _TRAILING_WHEN.search(text)) is not None:
         # "pass the remote asap, ta", "put the lamp on quickly please": when, not what
         text = _strip_polite(text[: when.start()], library)[0]
@@ -1820,7 +2018,16 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
             if k + 1 < len(rest) and rest[k + 1] == "of":
                 return rest, True  # "get the pot out of the cupboard": "out of" marks a role
             return rest[:k] + rest[k + 1 :], True
+        # "let her tick over to warm up", "leave it running for ten minutes": the particle(s)
+        # before a trailing purpose or duration, which is split off later
+        m = len(tail)
+        for k in range(1, len(rest) - m):
+            if rest[k : k + m] == tail and rest[k + m] in _AFTER_PARTICLE_ADJUNCT:
+                return rest[:k] + rest[k + m :], True
     return None
+
+
+_AFTER_PARTICLE_ADJUNCT = frozenset(["to", "for", "until", "till"])
 
 
 _IN_THEN_WHERE = frozenset(["down", "out", "up", "over", "round", "there", "here"])

@@ -562,6 +562,8 @@ class OfflineReasoner(Reasoner):
                     ref = self._playing(ref, _PLAYERS, w)
                 if ref.status == "ambiguous" and taken:
                     ref = _not_where_it_already_is(ref, taken, w)
+                if ref.status == "ambiguous" and role_spec.categories == ("device",):
+                    ref = _the_one_device(ref, w)
                 if role_spec.made and np.pronoun is None and np.category is not None:
                     # "make Jean some toast": what is made is a kind, not a thing already here
                     ref = Referent(np.text, [], category=np.category, status="virtual")
@@ -979,6 +981,9 @@ class OfflineReasoner(Reasoner):
             ]
             if len(named) == 1:
                 return Referent(named[0].label, [named[0].id], named[0].category, "found")
+            if spec.object and _AT_THE_DOOR_CUE.search(text):
+                # "let her in", "buzz them through": the one person waiting at the door
+                return self._at_the_door(w, speaker)
             # whose details a request is about ("his readings"); who is let in is another matter
             return None if spec.object else self._third_person(text, w, speaker)
         words = [x.removesuffix("'s") for x in re.findall(r"[a-z][a-z'-]*", text)]
@@ -991,6 +996,22 @@ class OfflineReasoner(Reasoner):
                 ):
                     return Referent(word, [], category=category, status="virtual")
         return None
+
+    def _at_the_door(self, w: WorldState, speaker: str) -> Referent | None:
+        """The one person (not the speaker) in an entrance place: a porch, a doorstep."""
+        waiting = [
+            e
+            for e in w.people()
+            if e.id != speaker
+            and any(
+                (place := w.entity(x.object)) is not None
+                and bool({place.category or "", place.name.lower(), place.id} & _ENTRANCES)
+                for x in w.relations(subject=e.id, relation="located_in")
+            )
+        ]
+        if len(waiting) != 1:
+            return None
+        return Referent(waiting[0].label, [waiting[0].id], waiting[0].category, "found")
 
     def _named_possessor(self, np: NounPhrase | None, w: WorldState) -> str | None:
         """The one person a possessive names by name ("Mrs Okoro's tray"): someone the command
@@ -1183,6 +1204,9 @@ class OfflineReasoner(Reasoner):
     def _quantity(self, text: str, f: _Frame, setting: str | None, w: WorldState) -> Referent:
         """A value role: the number, and the setting it is for (named, implied by its unit, or
         the device category's usual one)."""
+        said = text.removeprefix("the ").removeprefix("a ")
+        if any(said in spec.values for spec in self.library.settings.values()):
+            return self._named_value(text, f, setting)  # "the ps5", "hdmi 2": a name, no number
         spoken = quantity(text)  # "21 degrees", "minus five", "about a third"
         if spoken is None:
             m = _DIGITS.search(text)
@@ -1474,7 +1498,7 @@ class OfflineReasoner(Reasoner):
     def _instantiate(self, pre: PreconditionSpec, f: _Frame, w: WorldState) -> list[Constraint]:
         if pre.nearby is not None:
             self._with_nearby(pre, f, w)
-            if pre.nearby.bind not in f.refs:
+            if pre.nearby.bind not in f.refs and pre.nearby.bind not in pre.optional_roles:
                 return []  # nothing of that kind next to it: the rule does not apply
         roles = pre.roles - set(pre.optional_roles)
         plural = {r for r, ref in f.refs.items() if len(ref.ids) > 1}
@@ -2253,6 +2277,35 @@ class OfflineReasoner(Reasoner):
 def _quieter(said: Sequence[Effect]) -> bool:
     """Whether the effects are a wish for quiet (a volume turned down)."""
     return any(e.attribute == "volume" and e.value == "lower" for e in said)
+
+
+_AT_THE_DOOR_CUE = re.compile(r" (?:her|him|them|they|she|he) ")
+_ENTRANCES = frozenset(
+    ["porch", "doorstep", "front door", "front step", "entrance", "entryway", "driveway", "gate"]
+)
+
+
+def _the_one_device(ref: Referent, w: WorldState) -> Referent:
+    """ "Turn the shower on", a walk-in shower (the cubicle) and the electric shower (a device
+    with operations): a role that only a device can fill means the one candidate that is
+    connected, if just one is."""
+    left = [i for i in ref.ids if _operable(i, w)]
+    if len(left) == 1 and len(left) < len(ref.ids):
+        flt = ref.filter
+        if flt is not None:
+            dropped = tuple(i for i in ref.ids if i not in left)
+            flt = flt.model_copy(update={"exclude": (*flt.exclude, *dropped)})
+        return replace(ref, ids=left, status="found", filter=flt)
+    return ref
+
+
+def _operable(entity_id: str, w: WorldState) -> bool:
+    """Whether the entity is a connected device: it lists operations or reports its power."""
+    for attribute in ("operations", "power"):
+        fact = w.fact(entity_id, attribute)
+        if fact is not None and not fact.absent:
+            return True
+    return False
 
 
 def _not_where_it_already_is(ref: Referent, taken: tuple[str, ...], w: WorldState) -> Referent:

@@ -164,6 +164,26 @@ def resolve(
                 return part  # clarify the part that fails, by its own words
         ids = list(dict.fromkeys(i for part in parts for i in part.ids))
         return Referent(np.text, ids, status="found", plural=True)
+    if np.text in _FEMININE and prefer and antecedents:
+        # "fire up the quad and let her tick over", "fill her up": a vehicle or an engine just
+        # named is "her" when the role takes a thing, not a person
+        machine = next(
+            (
+                e
+                for a in antecedents
+                if (e := world.entity(a)) is not None
+                and e.kind not in _ANIMATE
+                and (filed := knowledge.classify(e.category or "") or e.category)
+                and (
+                    knowledge.is_a(filed, "vehicle")
+                    or ((d := knowledge.default(filed, "engine")) is not None and d[0] is True)
+                )
+                and any(knowledge.is_a(filed, p) for p in prefer)
+            ),
+            None,
+        )
+        if machine is not None:
+            return Referent(np.text, [machine.id], machine.category, status="found")
     if np.text in _THIRD_PERSON:
         # "Rex has been good - give him a treat": "him" is the one just named, never the speaker
         animate = [
@@ -276,10 +296,13 @@ def resolve(
     }
     # A name counts only where it says more than the category: a book that is merely called
     # "book" is not "the book" more than the novel beside it is.
+    bare = np.text
+    if np.modifiers and np.modifiers[0] in _WHAT_IS_LEFT:
+        bare = np.text.split(" ", 1)[-1]  # "the leftover lo mein": the one called "lo mein"
     names = tuple(
         n
         for n in dict.fromkeys(
-            [np.head, np.text, *singulars(np.head), *singulars(np.text), *_plurals(np.head)]
+            [np.head, np.text, bare, *singulars(np.head), *singulars(np.text), *_plurals(np.head)]
         )
         if np.category is None or n != np.category
     )
@@ -878,6 +901,9 @@ def _modified(
         category = knowledge.canonical(word)
         if category is not None and knowledge.is_a(category, "place"):
             labelled = [e for e in keep if set(word.split()) <= _words_of(e)]
+            if not labelled and word.endswith("room") and len(word) > 6:
+                # "the bathroom towels" for the ones labelled "bath towels": the room's own word
+                labelled = [e for e in keep if word[:-4].rstrip() in _words_of(e)]
             if labelled:
                 keep = labelled  # "the spare room sheets": what is labelled so, wherever it is
                 continue
@@ -905,7 +931,7 @@ def _modified(
             e
             for e in keep
             if word in _words_of(e)
-            or set(word.split()) <= _words_of(e)
+            or set(word.replace("'", "").split()) <= _words_of(e)
             or not _qualified(e, knowledge)
         ]
     return keep, False
@@ -969,14 +995,20 @@ def _words_of(entity: Entity) -> set[str]:
     """Every way the entity is called, and each of those names' words."""
     names = {entity.id.lower().replace("_", " "), entity.name.lower(), entity.category.lower()}
     names |= {a.lower() for a in entity.aliases}
-    return names | {w for n in names for w in n.split()}
+    words = {w for n in names for w in n.split()}
+    # "the hens drinker" for the "hens' drinker": a possessive's word is said without its apostrophe
+    return names | words | {w.replace("'", "") for w in words if "'" in w}
 
 
 def _qualified(entity: Entity, knowledge: Knowledge) -> bool:
     """Whether the entity's name carries a qualifier of its own ("front door", "TV remote")."""
     name = entity.name.lower()
-    if len(name.split()) < 2 or knowledge.canonical(name) is not None:
+    if len(name.split()) < 2:
         return False
+    if (named := knowledge.canonical(name)) is not None:
+        # "car keys" filed as keys: a kind of its own under the filed one still says which keys
+        own = knowledge.canonical(entity.category) if entity.category else None
+        return own is not None and named != own and knowledge.is_a(named, own)
     # "blue pill box": a colour or size says how it looks, not what it is called
     plain = " ".join(w for w in name.split() if w not in knowledge.adjectives)
     return plain != "" and knowledge.canonical(plain) is None
@@ -1172,6 +1204,7 @@ def _named_with_place(
 
 
 _THIRD_PERSON = frozenset({"him", "her", "he", "she"})
+_FEMININE = frozenset({"her", "she"})
 _ANIMATE = frozenset({"person", "animal"})
 _THING_PRONOUNS = frozenset({"it", "them", "these", "those"})
 
