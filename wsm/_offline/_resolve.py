@@ -645,31 +645,11 @@ def resolve(
     if recover and not narrowed and np.category is None and np.pronoun is None and not np.conjuncts:
         # "big ted lol", "the weedkiller along the cracks": the longest leading part that names
         # something here is the thing, the rest a remark; its own head must still match
-        words = np.text.split()
-        for end in tail_cuts(words, knowledge):
-            leading = replace(
-                noun_phrase(" ".join(words[:end]), knowledge),
-                near=None if words[end] in TAIL_PREPS else np.near,  # "along the cracks in …"
-                possessor=np.possessor,
-            )
-            recovered = resolve(
-                leading,
-                world,
-                knowledge,
-                speaker=speaker,
-                antecedents=antecedents,
-                excluded=excluded,
-                plural_ok=plural_ok,
-                prefer=prefer,
-                recover=False,  # one cut: the part's own words are not cut again
-            )
-            if recovered.status in ("found", "ambiguous"):
-                return recovered
-        respelled = _respelled(np, world, knowledge)
-        if respelled is not None:
-            # "the heatin", "the thermostst": a slip of one letter for a kind that is here
-            recovered = resolve(
-                respelled,
+
+        def again(other: NounPhrase) -> Referent:
+            # once only: a recovered phrase's own words are not cut or respelled again
+            return resolve(
+                other,
                 world,
                 knowledge,
                 speaker=speaker,
@@ -679,6 +659,21 @@ def resolve(
                 prefer=prefer,
                 recover=False,
             )
+
+        words = np.text.split()
+        for end in tail_cuts(words, knowledge):
+            leading = replace(
+                noun_phrase(" ".join(words[:end]), knowledge),
+                near=None if words[end] in TAIL_PREPS else np.near,  # "along the cracks in …"
+                possessor=np.possessor,
+            )
+            recovered = again(leading)
+            if recovered.status in ("found", "ambiguous"):
+                return recovered
+        respelled = _respelled(np, world, knowledge)
+        if respelled is not None:
+            # "the heatin", "the thermostst": a slip of one letter for a kind that is here
+            recovered = again(respelled)
             if recovered.status in ("found", "ambiguous"):
                 return replace(recovered, noun=np.text)
     if not narrowed:
