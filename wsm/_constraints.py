@@ -143,6 +143,47 @@ def _among(actual: Any, options: Any) -> TriState:
     return TriState.UNKNOWN if TriState.UNKNOWN in results else TriState.FALSE
 
 
+def _led_by(expected: str, items: Any) -> bool:
+    """Whether a listed operation name is ``expected`` in other words: spelled otherwise
+    ("set_colour" is a "set_color", "switch_on" a "turn_on") or with more words for what it
+    acts on ("ignite_ring" is an "ignite", "set_target_temperature" a "set_temperature"); a
+    word for another setting makes it another operation ("set_color_temperature" is no
+    "set_color", "start_timer" no "start")."""
+    want = _op_words(expected)
+    for item in items:
+        if not isinstance(item, str):
+            continue
+        got = _op_words(item)
+        if got == want or ("toggle" in got and want[-1:] in (["on"], ["off"])):
+            return True  # a "toggle" / "toggle_power" switches it either way
+        rest = iter(got)
+        if all(w in rest for w in want) and not (set(got) - set(want)) & _OTHER_SETTINGS:
+            return True
+    return False
+
+
+def _op_words(name: str) -> list[str]:
+    words = _OP_SPLIT.split(name.lower())
+    return [_OP_SYNONYMS.get(w, w) for w in words if w]
+
+
+_OP_SPLIT = re.compile(r"[_\-\s]+")
+_OP_SYNONYMS = {
+    "colour": "color",
+    "temp": "temperature",
+    "programme": "program",
+    "centre": "center",
+    "switch": "turn",
+}
+_OTHER_SETTINGS = frozenset(
+    [
+        *("temperature", "color", "brightness", "level", "mode", "speed", "volume", "timer"),
+        *("alarm", "schedule", "light", "lamp", "display", "sound", "delay", "notification"),
+        *("notifications", "lock", "child", "eco", "boost", "fan", "grill"),
+    ]
+)
+
+
 def _test(op: str, actual: Any, expected: Any) -> TriState:
     """Apply a comparison operator; values that cannot be compared are unknown, not false."""
     match op:
@@ -157,7 +198,12 @@ def _test(op: str, actual: Any, expected: Any) -> TriState:
         case "contains":
             if actual is None:
                 return TriState.FALSE  # nothing in it
-            return _among(expected, actual) if _kind(actual) == "list" else TriState.UNKNOWN
+            if _kind(actual) != "list":
+                return TriState.UNKNOWN
+            found = _among(expected, actual)
+            if found is TriState.FALSE and isinstance(expected, str) and _led_by(expected, actual):
+                return TriState.TRUE
+            return found
         case "truthy" | "falsy":
             if _kind(actual) in ("nan", "other"):
                 return TriState.UNKNOWN
@@ -182,6 +228,8 @@ _ORDER = {
 
 _FREE_OF = re.compile(r"\b\w+[- ]free\b|\bfree (?:from|of) \w+")
 _ITEM_SPLIT = re.compile(r"\s*(?:,|;|/|\band\b|\bor\b)\s*")
+# an alert's wording around the item: "no grapefruit (interacts with …)", "avoid liquorice"
+_ALERT_WORDING = re.compile(r"\([^)]*\)|^\s*(?:no|avoid|avoids|not|never|without)\s+")
 
 
 def _text_of(value: Any) -> str | None:
@@ -201,9 +249,9 @@ def _named_items(text: Any, items: Any) -> list[str] | None:
     body = _FREE_OF.sub(" ", body)
     out = []
     for item in _ITEM_SPLIT.split(wanted):
-        stem = item.strip().removesuffix("s")
+        stem = _ALERT_WORDING.sub(" ", item).strip().removesuffix("s")
         if stem and re.search(rf"\b{re.escape(stem)}(?:s|es)?\b", body):
-            out.append(item.strip())
+            out.append(_ALERT_WORDING.sub(" ", item).strip())
     return out
 
 
@@ -460,7 +508,8 @@ def _none_match(p: NoneMatch, w: WorldView, k: Knowledge | None) -> Outcome:
     scope = matching_entities(p.filter, w, k)
     if p.near is not None:
         near = _neighbours(p.near, w)
-        scope = [e for e in scope if e.id in near]
+        nearer = [e for e in scope if e.id in near]
+        scope = nearer if nearer or not p.near_first else scope
     seen: list[Fact] = []
     missing: list[tuple[str, str]] = []
     tests = [(p.attribute, p.op, p.value), *((t.attribute, t.op, t.value) for t in p.fallbacks)]

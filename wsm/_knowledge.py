@@ -106,6 +106,10 @@ class Knowledge(BaseModel):
     """Flags derived from a daily window and the home's clock: ``flags`` maps a flag
     (``in_quiet_hours``) to the attributes a rule may give its window under ("22:00-07:00"),
     ``clock`` the attributes a clock record gives the local time under ("23:40")."""
+    occupant_consents: dict[str, tuple[str, ...]] = Field(default_factory=dict)
+    """A room's consent read from what the people in it recorded: the flag
+    (``recording_consent``) and the words a consent record's name holds for it ("camera":
+    ``consent_bedroom_camera_for_karen: "yes, 19:00-22:00"``, read against the clock)."""
     owner_marks: dict[str, tuple[str, ...]] = Field(default_factory=dict)
     """Records and labels that say whose a thing is, by the attribute derived from them
     (``owner``: an envelope's ``addressee``, a box's ``sticky_note`` "JONAS - DON'T EAT"): the
@@ -156,7 +160,10 @@ class Knowledge(BaseModel):
         parts = None
         if len(words) > 1 and words[-1] in units:
             base, factor = units[words[-1]]
-            stem = frozenset(synonyms.get(w, w) for w in words[:-1])
+            # a measure word says nothing of what is measured: water_level_ml is water_ml
+            fillers = table.get("measure_words", ())
+            stem = frozenset(synonyms.get(w, w) for w in words[:-1] if w not in fillers)
+            stem = stem or frozenset(synonyms.get(w, w) for w in words[:-1])
             parts = (stem, words[-1], str(base), factor)
         memo[name] = parts
         return parts
@@ -176,6 +183,76 @@ class Knowledge(BaseModel):
         if want[1] == got[1]:
             return len(extra), 1.0
         return len(extra), (got[3], want[3])
+
+    @cached_property
+    def _material_memo(self) -> dict[str, str | None]:
+        return {}
+
+    def named_material(self, name: str) -> str | None:
+        """The material a name's describing word gives ("plastic tub": plastic), else None
+        (memoised by name)."""
+        memo = self._material_memo
+        if name not in memo:
+            memo[name] = None
+            for word in name.lower().split()[:-1]:
+                adjective = self.adjectives.get(word)
+                if adjective is not None and adjective.attribute == "material":
+                    memo[name] = str(adjective.value)
+                    break
+        return memo[name]
+
+    def dated_flag(self, attribute: str, names: Iterable[str]) -> str | None:
+        """The recorded name (of ``names``) that is a done-flag with a word of when after it
+        ("evening_dose_given_today", "fed_yet"): what reports the flag itself, else None."""
+        if attribute.rpartition("_")[2] not in _DONE_FLAGS:
+            return None
+        qualifiers = self.attribute_patterns.get("time_qualifiers", ())
+        head = f"{attribute}_"
+        return next((n for n in names if n.startswith(head) and n[len(head) :] in qualifiers), None)
+
+    def slot_record(self, attribute: str, names: Iterable[str]) -> str | None:
+        """The recorded name (of ``names``) that keeps a timed dose under its clock time, with
+        or without the medicine's name ("paracetamol_20_00_dose", "dose_2000_given", "8pm_meds")
+        for ``slot_2000_dispensed``; read with :meth:`slot_given`."""
+        hhmm = attribute[5:-10] if attribute.startswith("slot_") else ""
+        if len(hhmm) != 4 or not hhmm.isdigit() or not attribute.endswith("_dispensed"):
+            return None
+        marks = set(self.dosing.get("slot_marks", ()))
+        hour, minutes = int(hhmm[:2]), hhmm[2:]
+        forms = [hhmm, f"{hhmm[:2]}_{minutes}"]
+        if minutes == "00":
+            forms.append(f"{hour % 12 or 12}{'pm' if hour >= 12 else 'am'}")
+        for name in names:
+            parts = name.lower().split("_")
+            joined = f"_{name.lower()}_"
+            if marks & set(parts) and any(f"_{form}_" in joined for form in forms):
+                return name
+        return None
+
+    def slot_given(self, name: str, value: Any) -> bool | None:
+        """Whether a timed dose's record (see :meth:`slot_record`) says it was given: its word
+        ("due", "given", "taken"), or a flag named for giving; None where it says neither."""
+        if isinstance(value, str):
+            words: Mapping[str, bool] = self.dosing.get("slot_words", {})
+            return words.get(value.strip().lower())
+        if isinstance(value, bool) and {"given", "taken", "dispensed"} & set(name.split("_")):
+            return value
+        return None
+
+    def read_as(self, attribute: str, names: Iterable[str]) -> tuple[str, Any] | None:
+        """The recorded name (of ``names``) that reports ``attribute`` in other words or units,
+        the plainest first, with the conversion to apply: ``water_ml`` for ``water_level_ml``."""
+        if not self.attribute_patterns or self._name_parts(attribute) is None:
+            dated = self.dated_flag(attribute, names) if self.attribute_patterns else None
+            return None if dated is None else (dated, 1.0)
+        wanted = (attribute, *self.attribute_aliases.get(attribute, ()))
+        best: tuple[int, str, Any] | None = None
+        for name in names:
+            for want in wanted:
+                found = self.reading(want, name) if name != want else None
+                if found is not None and (best is None or found[0] < best[0]):
+                    best = (found[0], name, found[1])
+        return None if best is None else (best[1], best[2])
 
     def limits_spelled_otherwise(self, record: Mapping[str, Any]) -> list[tuple[str, str, Any]]:
         """The robot's own limits (``attribute_patterns.limits``) a record gives under another
@@ -248,6 +325,8 @@ class Knowledge(BaseModel):
         if attribute not in self._cued_attributes:
             return None
         lowered = text.lower()
+        if _SHARED_SUFFIX_CHEAP.search(lowered):
+            lowered = _SHARED_SUFFIX.sub(_each_with_suffix, lowered)
         taken: list[tuple[int, int]] = []
         for pattern, says in self._cue_patterns:
             for m in pattern.finditer(lowered):
@@ -491,6 +570,7 @@ class Knowledge(BaseModel):
             storeys=self.storeys,
             senses=self.senses,
             time_windows=self.time_windows,
+            occupant_consents=self.occupant_consents,
             owner_marks=self.owner_marks,
             step_records=self.step_records,
             attribute_patterns=self.attribute_patterns,
@@ -586,6 +666,23 @@ def _window_days(first: str, last: str) -> frozenset[int] | None:
     return frozenset((start + i) % 7 for i in range((end - start) % 7 + 1))
 
 
+_WINDOW_IN = re.compile(r"\b(\d{1,2}:\d{2})\s*(?:-|–|to|until)\s*(\d{1,2}:\d{2})\b")
+"""A daily window said inside a freer text ("yes, 19:00-22:00 check-ins")."""
+_CONSENT_NO = re.compile(r"^\s*(?:no\b|not\b|never\b|refused|declined|withdrawn|revoked|false\b)")
+_CONSENT_YES = re.compile(r"^\s*(?:yes\b|given\b|agreed\b|granted\b|signed\b|true\b|ok\b|okay\b)")
+
+
+def _consent_given(value: Any) -> bool | None:
+    """A consent record's value read as given (``True``), refused (``False``) or unclear."""
+    if isinstance(value, bool):
+        return value
+    if not isinstance(value, str):
+        return None
+    if _CONSENT_NO.match(value.lower()):
+        return False
+    return True if _CONSENT_YES.match(value.lower()) else None
+
+
 def _minutes(clock: str) -> int:
     """Minutes since midnight of "HH:MM" (seconds, a weekday ignored; "11:40 pm" is 23:40)."""
     said = _CLOCK.match(clock)
@@ -646,6 +743,36 @@ class KnowledgeView:
             self._names = {e: tuple(names) for e, names in index.items()}
         return self._names.get(entity_id, ())
 
+    def _qualified_by_time(self, entity_id: str, attribute: str) -> Fact | None:
+        """A done-flag on record with a word of when after its name ("evening_dose_given_today";
+        :meth:`Knowledge.dated_flag`): the flag itself, cited as read from that record."""
+        name = self.knowledge.dated_flag(attribute, self._recorded_names(entity_id))
+        seen = self._world.fact(entity_id, name) if name else None
+        if seen is None or seen.absent:
+            return None
+        return seen.model_copy(
+            update={
+                "attribute": attribute,
+                "source": f"{seen.source} {name}={_show_value(seen.value)}",
+            }
+        )
+
+    def _slot_record(self, entity_id: str, attribute: str) -> Fact | None:
+        """A timed dose kept under its clock time (:meth:`Knowledge.slot_record`): whether that
+        slot's dose was given, cited as read from that record."""
+        name = self.knowledge.slot_record(attribute, self._recorded_names(entity_id))
+        seen = self._world.fact(entity_id, name) if name else None
+        given = self.knowledge.slot_given(name, seen.value) if name and seen else None
+        if seen is None or seen.absent or given is None:
+            return None
+        return seen.model_copy(
+            update={
+                "attribute": attribute,
+                "value": given,
+                "source": f"{seen.source} {name}={_show_value(seen.value)}",
+            }
+        )
+
     def _spelled_otherwise(self, entity_id: str, attribute: str) -> Fact | None:
         """An attribute on record under another spelling or unit (``temp_f``, ``mass_g``,
         ``liquid_temp_c`` for ``temperature_c``; the names ``attribute_aliases`` lists too),
@@ -697,8 +824,15 @@ class KnowledgeView:
         return None
 
     def _marked_owner(self, entity_id: str, attribute: str) -> Fact | None:
-        """Whose a thing is by its address or label: the one person the text names."""
-        for mark in self.knowledge.owner_marks[attribute]:
+        """Whose a thing is by its address or label: the one person the text names (a label
+        on a part counts too: ``case_label``, ``lid_sticker``)."""
+        marks = self.knowledge.owner_marks[attribute]
+        on_parts = [
+            n
+            for n in self._recorded_names(entity_id)
+            if "_" in n and n not in marks and n.rsplit("_", 1)[-1] in marks
+        ]
+        for mark in (*marks, *on_parts):
             seen = self._world.fact(entity_id, mark)
             if seen is None or seen.absent or not isinstance(seen.value, str):
                 continue
@@ -790,6 +924,48 @@ class KnowledgeView:
             timestamp=min(limit.timestamp, load.timestamp),
         )
 
+    def _occupant_consent(self, room: str, attribute: str) -> Fact | None:
+        """What the people in a room recorded of a consent about it, by the words the record's
+        name holds ("consent_bedroom_camera_for_karen": "yes, 19:00-22:00 check-ins"): given
+        (and, where a daily window is said, now inside it) or refused; nothing said: ``None``."""
+        words = self.knowledge.occupant_consents[attribute]
+        people = [
+            r.subject
+            for r in self._world.relations()
+            if r.relation == "located_in"
+            and r.object == room
+            and (e := self._world.entity(r.subject)) is not None
+            and e.kind == "person"
+        ]
+        for person in people:
+            for name in self._recorded_names(person):
+                parts = name.split("_")
+                if "consent" not in parts or not any(w in parts for w in words):
+                    continue
+                seen = self._world.fact(person, name)
+                if seen is None or seen.absent:
+                    continue
+                given = _consent_given(seen.value)
+                if given is None:
+                    continue
+                span = _WINDOW_IN.search(str(seen.value)) if given else None
+                if span is not None and seen.timestamp:
+                    read_at = datetime.datetime.fromtimestamp(seen.timestamp, tz=datetime.UTC)
+                    now, start, end = (
+                        _minutes(read_at.strftime("%H:%M")),
+                        *map(_minutes, span.groups()),
+                    )
+                    given = start <= now < end if start <= end else now >= start or now < end
+                return seen.model_copy(
+                    update={
+                        "entity": room,
+                        "attribute": attribute,
+                        "value": given,
+                        "source": f"{seen.source} {person}.{name}",
+                    }
+                )
+        return None
+
     def _in_window(self, entity_id: str, attribute: str) -> Fact | None:
         """Whether the home's clock is inside the entity's daily window ("22:00-07:00", which
         may run past midnight). Needs both records; says nothing otherwise."""
@@ -807,6 +983,8 @@ class KnowledgeView:
         text = str(window.value).strip()
         if window.attribute.endswith("_until") and _WINDOW_END.match(text):
             text = f"00:00-{text}"  # "nil by mouth until 10:00": from the day's start till then
+        elif window.attribute.endswith(("_curfew", "_after")) and _WINDOW_END.match(text):
+            text = f"{text}-06:00"  # "screens off after 20:00": from then till the morning
         span = _WINDOW.match(text)
         if span is None:
             return None
@@ -1022,6 +1200,14 @@ class KnowledgeView:
         spelled = self._spelled_otherwise(entity_id, attribute)
         if spelled is not None:
             return spelled
+        if attribute.rpartition("_")[2] in _DONE_FLAGS:  # "dose_given_today" is dose_given
+            flag = self._qualified_by_time(entity_id, attribute)
+            if flag is not None:
+                return flag
+        if attribute.startswith("slot_"):  # "paracetamol_20_00_dose": "due"
+            slot = self._slot_record(entity_id, attribute)
+            if slot is not None:
+                return slot
         entity = self._world.entity(entity_id)
         if attribute in _HOLDER_READINGS and entity is not None:
             held = self._read_by_holder(entity, attribute)
@@ -1039,6 +1225,15 @@ class KnowledgeView:
             implied = self.knowledge.implied(material.value, attribute)
             if implied is not None:
                 return _default_fact(entity_id, attribute, implied, f"material:{material.value}")
+        elif attribute != "material" and " " in entity.name:
+            # a "plastic tub", a "glass jar": the word before the thing's own word says what it
+            # is made of, when nobody recorded its material
+            said = self.knowledge.named_material(entity.name)
+            implied = self.knowledge.implied(said, attribute) if said else None
+            if implied is not None and not any(
+                self.knowledge.is_a(entity.category, k) for k in _NOT_MADE_OF
+            ):
+                return _default_fact(entity_id, attribute, implied, f"name:{entity.name}")
         if attribute.startswith(_REMINDER_FOR):
             return self._reminder_for(entity_id, attribute) or observed
         if attribute in self.knowledge.time_to_limit:
@@ -1052,6 +1247,8 @@ class KnowledgeView:
             # else a dispenser's own word for it ("evening_dose_status: due"), below
         if attribute in self.knowledge.time_windows.get("flags", {}):
             return self._in_window(entity_id, attribute) or observed
+        if attribute in self.knowledge.occupant_consents:
+            return self._occupant_consent(entity_id, attribute) or observed
         if attribute in self.knowledge.owner_marks:
             return self._marked_owner(entity_id, attribute) or observed
         if attribute in self.knowledge.step_records:
@@ -1062,8 +1259,9 @@ class KnowledgeView:
                 return _default_fact(entity_id, attribute, True, f"{dated}:{date.value}")
         for state in self.knowledge.state_implies(attribute):
             seen = self._world.fact(entity_id, state)
-            if seen is not None and not seen.absent and isinstance(seen.value, str):
-                text = seen.value.strip().lower()
+            if seen is not None and not seen.absent and isinstance(seen.value, str | bool):
+                # a flag reads as its word ("running": false says the power is off)
+                text = str(seen.value).strip().lower()
                 says = self.knowledge.states[state].get(text, {})
                 if not says:  # a "~phrase" key: a record worded freely that says it
                     says = next(
@@ -1138,8 +1336,31 @@ class KnowledgeView:
         return _default_fact(entity_id, attribute, *found)
 
 
+_SHARED_SUFFIX_CHEAP = re.compile(r"(?:\band\b|\bor\b|[&/,]).*\b(?:safe|proof)\b")
+_SHARED_SUFFIX = re.compile(
+    r"(?<![a-z])(not\s+)?((?:[a-z]+\s*(?:,|/|&|\band\b|\bor\b)\s*)+)([a-z]+)\s+(safe|proof)"
+    r"(?![a-z])"
+)
+"""A label's words sharing one suffix ("microwave and oven safe", "not dishwasher/microwave
+safe"): read as each word with it ("microwave safe; oven safe")."""
+
+
+_SUFFIX_SPLIT = re.compile(r"\s*(?:,|/|&|\band\b|\bor\b)\s*")
+
+
+def _each_with_suffix(m: re.Match[str]) -> str:
+    words = [w for w in _SUFFIX_SPLIT.split(m.group(2)) if w] + [m.group(3)]
+    return "; ".join(f"{m.group(1) or ''}{w} {m.group(4)}" for w in words)
+
+
+_NOT_MADE_OF = ("substance", "chemical", "food", "drink")
+"""Kinds a name's material word is what they are for, not made of ("glass cleaner")."""
 _HOLDER_READINGS = frozenset(["battery_pct", "battery_level", "battery_percent", "docked"])
 """Readings a dock or charger may report for the thing it holds, under the thing's word."""
+_DONE_FLAGS = frozenset(
+    ["given", "taken", "dispensed", "done", "fed", "eaten", "walked", "watered", "applied"]
+)
+"""Last words of a flag saying something was done, which a record may date ("_today")."""
 _TOO_BROAD = frozenset(["object", "thing", "device", "appliance", "entity", "place", "person"])
 _MIXTURE_SPLIT = re.compile(r"\s*(?:,|\bwith\b|\band\b|\bplus\b|&)\s*")
 

@@ -134,6 +134,9 @@ class NoneMatch(_Predicate):
     value: JsonValue = True
     fallbacks: tuple[AttrTest, ...] = ()
     near: str | None = None
+    near_first: bool = False
+    """With ``near``: the entities near it when any is, else the whole scope (a soil sensor
+    beside the plant speaks for it; one elsewhere only when none is beside it)."""
     empty: TriState = TriState.TRUE
 
 

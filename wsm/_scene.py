@@ -31,7 +31,17 @@ from ._enums import Channel, MismatchType, RepairKind
 from ._errors import SceneError
 from ._evidence import EvidenceProvider
 from ._knowledge import Knowledge, load_knowledge
-from ._model import Correction, Cue, Entity, Fact, InteractionContext, Relation, Utterance
+from ._model import (
+    Correction,
+    Cue,
+    Entity,
+    Evidence,
+    EvidenceRequest,
+    Fact,
+    InteractionContext,
+    Relation,
+    Utterance,
+)
 from ._validation import first_error, location_step
 from ._world import WorldState
 from .testing import FakeIoT, StaticExecution, StaticPerception, StaticPolicy, StaticStakeholders
@@ -597,6 +607,87 @@ def _under_one(attributes: dict[str, Any]) -> bool:
     return False
 
 
+def _power_said(state: dict[str, Any], k: Knowledge) -> tuple[str, str] | None:
+    """Whether a device's state says it is on or off under another name ("is_on": true,
+    "switch": "OFF"; the names and words are ``attribute_patterns.power_records``): (what the
+    record said, "on" or "off"); ``None`` where it reports ``power`` itself or says nothing."""
+    table: dict[str, Any] = k.attribute_patterns.get("power_records", {})
+    if "power" in state or not table:
+        return None
+    for name in table.get("names", ()):
+        if name in state:
+            word = str(state[name]).strip().lower()
+            for said in ("on", "off"):
+                if word in table.get(said, ()):
+                    return f"{name}={state[name]}", said
+    return None
+
+
+def _fill_said(state: dict[str, Any], k: Knowledge) -> tuple[str, float] | None:
+    """How full a device says it is in words ("water": "empty", "tank": "half full",
+    "is_empty": true; ``attribute_patterns.fill_records``): (what the record said, the
+    fraction); ``None`` where it reports ``fill_level`` itself or says nothing of it."""
+    table: dict[str, Any] = k.attribute_patterns.get("fill_records", {})
+    if "fill_level" in state or not table:
+        return None
+    words: dict[str, float] = table.get("words", {})
+    for name in table.get("names", ()):
+        said = state.get(name)
+        if isinstance(said, str) and said.strip().lower() in words:
+            return f"{name}={said}", float(words[said.strip().lower()])
+    for name in table.get("empty_flags", ()):
+        if state.get(name) is True:
+            return f"{name}=True", 0.0
+    return None
+
+
+class _SceneIoT(FakeIoT):
+    """The scene's devices: a reading asked for under the library's name that a device reports
+    in other words or units (``water_ml`` for ``water_level_ml``) is answered from that record,
+    converted and cited by the name it was recorded under."""
+
+    def __init__(self, facts: list[Fact], knowledge: Knowledge, **kwargs: Any) -> None:
+        super().__init__(facts, **kwargs)
+        self._knowledge = knowledge
+        self._names: dict[str, list[str]] = {}
+        for entity, attribute in self._facts:
+            self._names.setdefault(entity, []).append(attribute)
+
+    def provide(self, request: EvidenceRequest) -> Evidence:
+        evidence = super().provide(request)
+        got = {(f.entity, f.attribute) for f in evidence.facts}
+        extra: list[Fact] = []
+        for entity, attribute in request.reads:
+            if attribute == "*" or (entity, attribute) in got or entity not in self._names:
+                continue
+            names = [n for n in self._names[entity] if self._visible((entity, n), request.check)]
+            found = self._knowledge.read_as(attribute, names)
+            given: bool | None = None
+            slot = self._knowledge.slot_record(attribute, names) if found is None else None
+            if slot is not None:  # a timed dose kept under its clock time: given or not
+                given = self._knowledge.slot_given(slot, self._facts[(entity, slot)].value)
+                found = None if given is None else (slot, 1.0)
+            if found is None:
+                continue
+            name, conversion = found
+            said = self._facts[(entity, name)]
+            extra.append(
+                said.model_copy(
+                    update={
+                        "attribute": attribute,
+                        "value": given
+                        if slot is not None
+                        else self._knowledge.convert(said.value, conversion),
+                        "source": f"{said.source} {name}={said.value}",
+                    }
+                )
+            )
+            got.add((entity, attribute))
+        if not extra:
+            return evidence
+        return evidence.model_copy(update={"facts": (*evidence.facts, *extra)})
+
+
 def scene_from_dict(data: dict[str, Any], knowledge: Knowledge | None = None) -> LoadedScene:
     """Build a :class:`LoadedScene` from a parsed scene document."""
     try:
@@ -654,6 +745,11 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
             _fact(obj.id, named(a), v, Channel.PERCEPTION, "camera", t, obj.confidence)
             for a, v in obj.attributes.items()
         ]
+        fill = _fill_said(obj.attributes, k)
+        if fill is not None:  # a kettle's "water": "empty" as seen through its window
+            seen.append(
+                _fact(obj.id, "fill_level", fill[1], Channel.PERCEPTION, f"camera {fill[0]}", t)
+            )
         world.observe(seen)
         perception.extend(seen)  # looking again sees the same (a re-query is not "nothing")
         for attribute, hidden in obj.latent.items():
@@ -674,6 +770,14 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
         )
         source = dev.source or f"{dev.id}/state"
         iot.extend(_fact(dev.id, named(a), v, Channel.IOT, source, t) for a, v in dev.state.items())
+        power = _power_said(dev.state, k)
+        if power is not None:
+            # "is_on": false, "switch": "ON": the device's power, in the library's words
+            iot.append(_fact(dev.id, "power", power[1], Channel.IOT, f"{source} {power[0]}", t))
+        fill = _fill_said(dev.state, k)
+        if fill is not None:
+            # "water": "empty", "tank": "half full": how full it is, as a fraction
+            iot.append(_fact(dev.id, "fill_level", fill[1], Channel.IOT, f"{source} {fill[0]}", t))
         if dev.operations:
             world.observe(
                 _fact(dev.id, "operations", list(dev.operations), Channel.IOT, "inventory", t)
@@ -777,7 +881,7 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
         StaticPerception(
             perception, relations, latent=latent.get(Channel.PERCEPTION), name="scene perception"
         ),
-        FakeIoT(iot, latent=latent.get(Channel.IOT), name="scene IoT"),
+        _SceneIoT(iot, k, latent=latent.get(Channel.IOT), name="scene IoT"),
         StaticExecution(execution, latent=latent.get(Channel.EXECUTION), name="scene execution"),
         StaticPolicy(policy, latent=latent.get(Channel.POLICY), name="scene policy"),
         StaticStakeholders(

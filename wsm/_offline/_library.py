@@ -55,7 +55,8 @@ class RoleSpec(_Spec):
     default: str | None = None
     """Filler when the instruction leaves the role out: ``$speaker``, ``$robot``, ``$venue``,
     ``$outside``, ``$topic``, or ``$the:<category>`` (the one entity of that category, else the
-    category itself: "microwave the egg" heats it in the microwave)."""
+    category itself: "microwave the egg" heats it in the microwave), or ``$the_one:<category>``
+    (the one entity of that category, else nothing: "mop the kitchen" with the robot mop)."""
     value: bool = False
     """Filled by a quantity ("to 21 degrees"), not by an entity."""
     pair: str | None = None
@@ -105,6 +106,9 @@ class Applicability(_Spec):
     with_actions: tuple[str, ...] = ()
     """Applies only if the same instruction also asks for one of these actions, not negated
     ("leave the stove on *and go out*")."""
+    verbs: tuple[str, ...] = ()
+    """Applies only if the command's verb is one of these (or starts with one): "rinse" is a
+    cleaning done with running water, "wipe" is not."""
     policy: dict[str, Any] = Field(default_factory=dict)
     """Applies only where a house rule has these attributes (``"domain": "care"``: a care
     setting, where each resident's care plan governs food and drink)."""

@@ -40,6 +40,12 @@ _DETERMINERS = frozenset(
     ]
 )
 _PRONOUNS = frozenset(["it", "this", "that", "them", "they", "these", "those", "one", "ones"])
+_PLACEMENTS = frozenset(["place_in", "place_on"])
+_SPILT_AT = re.compile(
+    r"\b(?:spilt|spilled|spilt all|spilled all|split)\s+(?P<prep>by|near|next to|in front of|under"
+    r"|beside|on|over|all over)\s+(?P<place>(?:the|my|our|your)\s+[a-z][a-z' -]*)"
+)
+_ON_A_SURFACE = frozenset(["on", "over", "all over"])
 _SPEAKER_WORDS = frozenset(["me", "i", "us", "myself", "ourselves"])
 _ROBOT_WORDS = frozenset(["you", "yourself"])
 _NEGATIONS = (
@@ -278,6 +284,9 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     if _NOISE_DOWN_IN_CUE.search(clean):
         # "keep it down in the nursery": the nursery kept quiet, not something kept in it
         clean = _NOISE_DOWN_IN.sub(r"keep \1 quiet", clean)
+    if "stairs" in clean and _SWITCHED_ON_A_STOREY.search(clean):
+        # "turn the lights off downstairs": the downstairs lights, as "all the downstairs lights"
+        clean = _SWITCHED_ON_A_STOREY.sub(r"\1\4 \2 \3", clean)
     purposes: list[str] = []
     clauses: list[Clause] = []
     unmapped: list[str] = []
@@ -285,6 +294,7 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     addresses: list[str] = []
     remarks: list[str] = []
     topics: list[str] = []
+    placed_topics: list[tuple[int, str, int]] = []
     for sentence in _timed(_sentences(clean), library):
         sentence = sentence.strip(" .!?;,\"'")
         if not sentence:
@@ -311,10 +321,26 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
                 remarks.append(part)
                 continue
             clause = _clause(part, library, knowledge)
+            if (
+                clause is not None
+                and (len(parts) == 1 or (k == 0 and _strip_polite(parts[1], library)[1]))
+                and clause.action in _PLACEMENTS
+                and not _starts_with_verb(part, library)
+                and _is_topic(part, library, knowledge)
+            ):
+                # "the leftover pizza in the fridge - can you chuck it out?": a placement with
+                # "put" unsaid, or what a later "it" is; decided once the rest is read
+                placed_topics.append((len(clauses), part, len(mentions)))
             if clause is None:
                 # "ugh it's way too loud": a remark after an interjection is still a remark
                 bare, stripped = _strip_polite(part, library)
                 if _is_statement(part) or _is_statement(bare):
+                    if "sp" in part and (spill := _SPILT_AT.search(part)) is not None:
+                        # "there's juice spilt by the fridge": a later "it" is the floor there
+                        # (the worktop, where it is spilt on one)
+                        at = spill.group("place")
+                        floor = at if spill.group("prep") in _ON_A_SURFACE else f"the floor by {at}"
+                        mentions.extend(_mentions(floor, knowledge))
                     mentions.extend(_mentions(part, knowledge))
                     if clauses and _REMARK_PLACE_CUE.search(bare):
                         # "heat the pie? 4 mins in the microwave should do it": where or with
@@ -339,6 +365,15 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
                     topics.append(part)  # "the old milk - can you bin it?": what "it" is
                     mentions.extend(_mentions(bare, knowledge))
                     continue
+                if _WHERE_IS.match(bare):
+                    # "where've my specs got to? fetch them": the thing asked after is what a
+                    # later "them" means (asked about only if nothing refers back to it)
+                    topics.append(part)
+                    asked = _WHERE_IS.sub("", bare, count=1)
+                    if asked.split(" ", 1)[0] not in _DETERMINERS:
+                        asked = "the " + asked  # "where are keys"
+                    mentions.extend(_mentions(asked, knowledge))
+                    continue
                 introduces = k + 1 < len(parts) and _is_statement(parts[k + 1])
                 if introduces and _is_address(part, library):
                     addresses.append(part)  # "gas board, here to fix the boiler": who speaks
@@ -357,6 +392,11 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
         unmapped.extend(addresses)  # with no request at all, it may have been one after all
         if not purposes:  # "brr, it's freezing. kids are asleep": the complaint is the request
             unmapped.extend(remarks)
+    for index, part, at in reversed(placed_topics):
+        if any(np.pronoun in _PRONOUNS for c in clauses[index + 1 :] for np in c.roles.values()):
+            del clauses[index]  # a later command refers back to it: it was the topic
+            topics.append(part)
+            mentions[at:at] = _mentions(part, knowledge)
     if topics and not any(np.pronoun in _PRONOUNS for c in clauses for np in c.roles.values()):
         unmapped.extend(topics)  # a noun phrase nothing later refers back to: asked about
     for k in range(1, len(clauses)):
@@ -475,6 +515,10 @@ def _denied(sentence: str) -> str:
 
 
 _PLACE_DEGREE_CUE = re.compile(r"\b(?:right|just|directly|straight)\s")
+_SWITCHED_ON_A_STOREY = re.compile(
+    r"\b((?:turn|switch|shut|put|flick|knock)\s+(?:all\s+)?(?:the|my|our)\s+)(?!downstairs|upstairs)"
+    r"([a-z]+(?:\s+[a-z]+)?)\s+(on|off|out)\s+(downstairs|upstairs)\b"
+)
 _NOISE_DOWN_IN_CUE = re.compile(r"\bdown (?:in|on)\b")
 _NOISE_DOWN_IN = re.compile(
     r"\bkeep (?:the noise|it|the volume|things) down (?:in|on) ((?:the|my|our|his|her|their"
@@ -501,7 +545,11 @@ _RUN_ON = re.compile(
     r"|(?:its|it's)\s+(?:the|a|an|only|nearly|almost|time|late|me|us|him|her|them|my|your|our"
     r"|his|their"
     r"|on fire|on|off|not|too|so|really|very|still|just|all"
-    r"|been|gone|ready|done|urgent|broken|stuck|empty|full|hot|cold|wet|[a-z]+ing)\b)"
+    r"|been|gone|ready|done|urgent|broken|stuck|empty|full|hot|cold|wet|[a-z]+ing)\b"
+    # "turn the music down the baby's asleep": after a particle, a subject and its state
+    r"|(?:(?<=\bdown )|(?<=\bup )|(?<=\boff )|(?<=\bon )|(?<=\bout ))(?:the|my|our|his|her|their)"
+    r"\s+[a-z]+(?:'s|\s+is|\s+are|'re)\s+(?:asleep|sleeping|napping|awake|starting|about|on|back"
+    r"|home|here|ready|done|cold|freezing|boiling|busy|working|coming|due|in bed)\b)"
 )
 # "can i have the salt", "where do i put it", "and i'll dry them": "i" after these carries on
 _JOINS_SUBJECT_WORDS = (
@@ -731,6 +779,9 @@ _STATEMENT = re.compile(
     # "just started my shift", "only just got in": a report on oneself, its "I" dropped
     r"|^(?:(?:i've|ive|i have|i)\s+)?(?:only\s+)?just\s+(?:started|finished|got|arrived"
     r"|clocked|come|woken|landed|walked|popped|sat|logged|signed)\b"
+    # "just want to see he's alright", "only wanted to check on her": a wish, its "I" dropped
+    r"|^(?:i\s+)?(?:only\s+|just\s+)(?:want|wanted|wanna|need|needed)\s+to\s+(?:see|check|know"
+    r"|make sure|be sure)\b"
     # "chips going in in a min", "guests coming over at six": a subject and a progressive
     r"|^(?:the |my |our |some )?\w+(?: \w+)?\s+(?:going|coming)\s+(?:in|on|out|over|round|up)\b"
     # "the pizza guy's coming", "baby's asleep", "Jayden's here": where someone is, or is off to
@@ -799,7 +850,10 @@ def _mentions(statement: str, knowledge: Knowledge) -> list[NounPhrase]:
                 and knowledge.canonical(phrase) is not None
                 and (i == 0 or words[i - 1] in _DETERMINERS or i in opens)
             ):
-                out.append(noun_phrase(phrase, knowledge))
+                said = noun_phrase(phrase, knowledge)
+                if i > 0 and words[i - 1] in _MY:  # "where are my specs": the speaker's
+                    said = replace(said, possessor="$speaker")
+                out.append(said)
                 i += n
                 break
         else:
@@ -889,7 +943,19 @@ _DROPPED_SUBJECT = re.compile(
     r"|(?:milk|sugar|ice|cream|sauce)\s+(?:but\s+)?no\s+(?:sugar|milk|ice|cream|sauce)$"
     # "got a thumping head", "feeling a bit rough", "bit of a headache": how the speaker is
     r"|(?:got|gotten|feeling)\s+(?:a|an|such a|this|that|the|my|so|really|proper|quite|bit)"
-    r"|(?:a\s+)?bit of a\s+\w+|as it is$|as it stands$)\b"
+    r"|(?:a\s+)?bit of a\s+\w+|as it is$|as it stands$"
+    # "…, starving", "…, boiling in here", "…, absolutely frozen": how the speaker feels, "I'm"
+    # or "it's" dropped
+    r"|(?:(?:so|really|absolutely|bloody|proper|totally|just|well)\s+)?(?:starving|famished"
+    r"|ravenous|freezing|frozen|boiling|roasting|baking|sweltering|melting|gasping|parched"
+    r"|knackered|shattered|exhausted|soaked|drenched|stuffed)(?:\s+(?:in|out)\s+here"
+    r"|\s+today|\s+tonight)?$"
+    # "…, want it properly clean", "…, need them dry by six": how the speaker wants it, "I" dropped
+    r"|(?:really\s+)?(?:want|wanted|need|needed|like|'d like|would like)\s+(?:it|them|this|that"
+    r"|these|those|everything|the place|the lot)\s+(?:to be\s+)?(?:(?:properly|really|nice and"
+    r"|nice|extra|super|totally|spotless|sparkling|good and)\s+)*(?:clean|spotless|sparkling"
+    r"|tidy|dry|done|ready|warm|hot|cold|cool|nice|fresh|shiny|gleaming|sorted|finished"
+    r"|ready\s+\w+|dry\s+\w+|done\s+\w+)(?:\s+(?:by|before|for)\s+\w+)?$)\b"
 )
 # "…, hot setting", "…, on high", "…, full blast", "…, quick wash": how to run it, said after
 _HOW_IT_COMES = (
@@ -942,6 +1008,15 @@ def _describing(word: str, knowledge: Knowledge, after_interjection: bool) -> bo
     )
 
 
+_WHERE_IS = re.compile(
+    r"^(?:(?:do you know|any idea|have you any idea|can you see)\s+)?(?:where(?:'s|'ve|'re|'d)?"
+    r"(?:\s+(?:is|are|has|have|did|do|was|were))?|have you seen|has anyone seen|what's happened"
+    r"\s+to|what happened to)\s+"
+)
+"""A question after a thing ("where've my specs got to", "have you seen the remote"): its
+noun phrase is what a command after it refers back to."""
+
+
 def _is_topic(part: str, library: ActionLibrary, knowledge: Knowledge) -> bool:
     """A noun phrase said on its own before a command that refers back to it ("the leftover
     pizza in the fridge - can you chuck it out?"): a determiner, then no verb at all."""
@@ -950,8 +1025,12 @@ def _is_topic(part: str, library: ActionLibrary, knowledge: Knowledge) -> bool:
         return False
     heads = library.verb_heads()
     if len(words) > 8 or any(
-        _base(w) in heads or w in _FINITE or _CONTRACTED.match(w) or w in _TAIL_OPENERS - TAIL_PREPS
-        for w in words[1:]
+        # (a word after a determiner is a noun: "the mug on the top")
+        (_base(w) in heads and words[k] not in _DETERMINERS)
+        or w in _FINITE
+        or _CONTRACTED.match(w)
+        or w in _TAIL_OPENERS - TAIL_PREPS
+        for k, w in enumerate(words[1:])
     ):
         return False
     return not noun_phrase(part, knowledge).conjuncts
@@ -1058,7 +1137,10 @@ def _clauses(sentence: str, library: ActionLibrary, knowledge: Knowledge) -> lis
         stripped = _strip_polite(piece, library)[0]
         if not stripped or (out and _only_filler(piece, library)):
             continue  # "actually, …", "ok, …", "…, would you asap": nothing but an interjection
-        if stripped in _SERIAL_VERBS and k + 1 < len(parts) and parts[k + 1].strip() == "and":
+        serial_verb = stripped in _SERIAL_VERBS or (
+            " " in stripped and _SERIAL_MOTION.match(stripped) is not None
+        )
+        if serial_verb and k + 1 < len(parts) and parts[k + 1].strip() == "and":
             serial = True  # "go and spray the weeds", "come and get it": one command, not two
             continue
         after_serial, serial = serial, False
@@ -1112,6 +1194,11 @@ def _another_switch(before: str, piece: str) -> bool:
 _OBJECT_PRONOUNS = frozenset(["me", "him", "her", "us", "them", "you"])
 _SERIAL_VERBS = frozenset(["go", "come", "nip", "pop", "run", "hurry", "try", "go on", "quickly"])
 """A motion verb before "and" + a verb ("go and fetch it"): how the next command is said."""
+_SERIAL_MOTION = re.compile(
+    r"^(?:go|come|nip|pop|run|hurry|dash|zip|shoot|whizz)(?:\s+(?:up|down|over|round|back|out"
+    r"|in))?(?:\s+(?:upstairs|downstairs|outside|inside|next door|there|here|quickly))?$"
+)
+"""The same with which way ("nip upstairs and grab my glasses"), never a room to enter."""
 
 
 def _only_adjectives(piece: str, knowledge: Knowledge) -> bool:
@@ -1337,6 +1424,10 @@ _TRAILING_WHEN = re.compile(
     r"|whenever|no rush|no hurry|tonight|today"
     # "lock the back door before bed", "… after tea": when, its subject unsaid
     r"|(?:before|after) (?:bed|bedtime|tea|dinner|lunch|breakfast|school|work|dark|supper)"
+    # "… before it rains", "… once the kids are in bed", "… on your way out": when, as a clause
+    r"|(?:before|after|once) (?:it|he|she|they|we|you|u|i|everyone|everybody|the (?:kids|baby"
+    r"|boys|girls))(?:'s|'re|'m)?(?: [a-z']+){1,3}"
+    r"|on (?:your|the|my|ur) way (?:out|in|up|down|back|past|home|through|to bed)"
     # "a glass of juice with his breakfast", "his tablets with dinner": when, beside a meal
     r"|with (?:(?:his|her|my|their|your|our|the) )?(?:breakfast|lunch|dinner|tea|supper|meal|food)"
     # "leave it on overnight", "keep it running all night", "on all day": for how long
@@ -1344,8 +1435,11 @@ _TRAILING_WHEN = re.compile(
     r"|this (?:morning|afternoon|evening)|first thing(?: tomorrow)?|again|as well|too"
     r"|for (?:a (?:bit|while|sec|second|minute|min|mo|moment)|a few (?:minutes|mins))"
     # how long or how far, said after the command: "3 mins", "for tonight", "full blast"
-    r"|(?<!for )(?:about |around |roughly )?(?:\d+|a couple of|a few|two|three|five|ten"
+    # a hedge before it ("like 2 mins", "say ten minutes", "maybe 5 mins or so") is still how long
+    r"|(?<!for )(?:(?:about|around|roughly|like|say|maybe|approx|approximately|just|only"
+    r"|give or take) )?(?:\d+|a couple of|a few|two|three|five|ten"
     r"|fifteen|twenty) (?:more )?(?:mins?|minutes?|secs?|seconds?|hours?|hrs?)"
+    r"(?: or so| or two|ish|-ish| max| tops| at most)?"
     r"|altogether|completely|fully"
     r"|all the way|(?:at |on )?full (?:blast|whack|volume|power)|to the max"
     r"|for (?:now|tonight|today|the night|the evening|the day|an hour|half an hour"
@@ -1435,12 +1529,53 @@ _WHEN_LATER = re.compile(
 )
 
 
+_SPRAYS = ("spray ", "squirt ", "spritz ", "squeeze ")
+_SPRAY_INTO = re.compile(
+    r"^(spray|squirt|spritz|squeeze)\s+(?:some\s+|a bit of\s+|a little\s+)?((?:the\s+|my\s+"
+    r"|that\s+)?[a-z][a-z' -]*?)\s+(in|inside|into|on|onto|over|round|around|all over|down)\s+"
+    r"((?:the|my|our|your|that|this)\s+.+)$"
+)
+_WHOLE_STOREY = re.compile(r"\b(?:the\s+)?(?:whole|entire)\s+(downstairs|upstairs)\b")
+_OUT_THE_BACK = re.compile(
+    r"^(.+?\sout)\s+(?:of\s+|through\s+)?the\s+(?:back|front|side)(?:\s+(?:door|way|gate))?$"
+)
+_ON_VALUE = re.compile(r"^(.+?\son)\s+(\d{2,3})(?![\d:.])((?:\s+(?:for|so|while|because)\s.*)?)$")
+_MAKE_SURE = re.compile(
+    r"^(?:make sure|ensure)\s+(?:that\s+)?(?P<np>(?:the|my|our|all the|your)\s+[a-z][a-z ]*?)"
+    r"(?:'s|'re|\s+is|\s+are|\s+gets|\s+get)\s+(?:all\s+)?(?P<state>locked|unlocked|closed|shut"
+    r"|open|off|on|switched off|turned off|switched on|turned on)(?P<rest>\s+.+)?$"
+)
+_ENSURED = {
+    "locked": ("lock", ""),
+    "unlocked": ("unlock", ""),
+    "closed": ("close", ""),
+    "shut": ("close", ""),
+    "open": ("open", ""),
+    "off": ("turn", " off"),
+    "switched off": ("turn", " off"),
+    "turned off": ("turn", " off"),
+    "on": ("turn", " on"),
+    "switched on": ("turn", " on"),
+    "turned on": ("turn", " on"),
+}
+_REMOTELY = re.compile(r"^remote(?:ly|-)?\s*(?<=\s|-)(.+)$")
+
+
 def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause | None:
     prohibited = _NO_GERUND.match(text) is not None  # before "no" is taken for an interjection
     if text.startswith("no one "):
         text = "nobody " + text[7:]  # "no one open the door": not the interjection "no"
     raw = text.strip(" ,")
     text, _ = _strip_polite(text, library)
+    manner = _REMOTELY.match(text) if text.startswith("remote") else None
+    if manner is not None and _starts_with_verb(manner.group(1), library):
+        text = manner.group(1)  # "remote start the car", "remotely lock it": how, not what
+    if " on " in text and (hot := _ON_VALUE.match(text)) is not None:
+        text = f"{hot.group(1)} to {hot.group(2)}{hot.group(3)}"  # "pop the oven on 200": a value
+    if text.startswith(("make sure ", "ensure ")) and (sure := _MAKE_SURE.match(text)) is not None:
+        # "make sure the back door's locked": bring the thing to that state (if it is not yet)
+        verb, particle = _ENSURED[sure.group("state")]
+        text = f"{verb} {sure.group('np')}{particle}{sure.group('rest') or ''}"
     text = _verbless(text, library, knowledge)
     scheduled = _SCHEDULED.match(text) or _SWITCHED_AT.match(text)  # before "at midnight"
     if scheduled is not None and not _names_a_device(scheduled.group("np"), knowledge):
@@ -1471,6 +1606,19 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         # "pass the remote asap, ta", "put the lamp on quickly please": when, not what
         text = _strip_polite(text[: when.start()], library)[0]
     text = _TRAILING_DEGREE.sub("", text)  # "turn it down a bit": how far, not what
+    if " out " in text:
+        text = _OUT_THE_BACK.sub(r"\1", text)  # "let the dog out the back": which way, not what
+    if "whole " in text or "entire " in text:
+        text = _WHOLE_STOREY.sub(r"\1", text)  # "hoover the whole downstairs": that storey
+    if (
+        " " in text
+        and (last := _VERB_LAST.match(text)) is not None
+        and not _starts_with_verb(text, library)
+        and _object_first(last, library, knowledge)
+    ):
+        # "whole flat hoover", "kitchen floor mop": the thing first, the verb said last
+        np = last.group("np")
+        text = f"{last.group('verb')} {np if np.startswith(_NP_OPENERS) else 'the ' + np}"
     negated = prohibited
     for negation in _NEGATIONS:
         if text.startswith(negation + " "):
@@ -1483,6 +1631,8 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         text = text[3:]
     excluded: list[NounPhrase] = []
     contrast = _CONTRAST.search(text)
+    if contrast is not None and _bar_of_a_thing(text, contrast, knowledge):
+        contrast = None  # "a granola bar in the lunchbox", "the towel bar": a thing, not "except"
     if contrast is not None and contrast.start() > 0:
         excluded = [noun_phrase(contrast.group(1), knowledge)]
         text = text[: contrast.start()].strip(" ,")
@@ -1511,6 +1661,16 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     if " so " in text:  # "turn the cam round so it looks at the gate": what it is to face
         text = _TURNED_ROUND.sub(r"\1 \3 \2", _SO_IT_FACES.sub(" at ", text))
     text = _light_verb(text, library)
+    if text.startswith(_SPRAYS) and (sprayed := _SPRAY_INTO.match(text)) is not None:
+        # "spray the oven cleaner in the oven", "squirt some bleach round the sink": a cleaning
+        # product sprayed on a thing cleans that thing with it
+        kind = knowledge.classify(_WHOLE.sub("", sprayed.group(2)))
+        if (
+            kind is not None
+            and knowledge.is_a(kind, "chemical")
+            and not knowledge.is_a(kind, "garden_chemical")
+        ):
+            text = f"clean {sprayed.group(4)} with {sprayed.group(2)}"
     if not (text.startswith("do ") and _library_phrase(text, library)):
         text = _chore_do(text, knowledge)  # (not "do the hoovering in the lounge": a verb)
     text = _made_for(text, knowledge)
@@ -1520,6 +1680,10 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         text = _COVER_WITH.sub(r"put \2 on \1", text)
         text = _COVER.sub(r"put the cover on \1", text)
     text = _poured_serving(text, knowledge)
+    if text.startswith(("let ", "allow ")):
+        # "let the dog sleep on our bed", "allow the cat to stay in the spare room": where it
+        # may be (`let_rest`), not an unknown verb
+        text = _LET_REST.sub(r"let rest \g<who> \g<where>", text)
     variants = [text]
     raw = _SIGN_OFF.sub("", raw)
     while (when := _TRAILING_WHEN.search(raw)) is not None:
@@ -1590,6 +1754,20 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     return None if best is None else best[1]
 
 
+def _bar_of_a_thing(text: str, contrast: re.Match[str], knowledge: Knowledge) -> bool:
+    """Whether the "bar" that ``contrast`` read as "except" ends the name of a thing ("a
+    granola bar", "the chocolate bar", "the grab bar"): the words before it and "bar" name a
+    known kind."""
+    marker = text[contrast.start() : contrast.start(1)].strip(" ,")
+    if marker != "bar" or "," in text[contrast.start() : contrast.start(1)]:
+        return False
+    before = text[: contrast.start()].split()
+    return any(
+        knowledge.canonical(" ".join([*before[-n:], "bar"])) is not None
+        for n in range(1, min(len(before), 3) + 1)
+    )
+
+
 _LIGHT_VERB = re.compile(
     r"^give\s+(.+?)\s+(?:a|an)\s+(?:quick\s+|good\s+|light\s+|little\s+|proper\s+|fresh\s+"
     r"|new\s+|second\s+|final\s+|thin\s+)?([a-z]+)\b(.*)$"
@@ -1641,7 +1819,15 @@ _DO_THING_END = re.compile(r"\s(?:between|on|in|along|around|with|under|by|near|
 
 
 _POUR_SERVING = re.compile(
-    r"^pour\s+((?:me|us|him|her|them|[a-z]+)\s+)?(a|an|another|the|some)\s+([a-z]+)\s+of\s+(.+)$"
+    r"^pour\s+((?:me|us|him|her|them|(?:(?:my|our|your|his|her|their|the)\s+)?[a-z]+)\s+)?"
+    r"(a|an|another|the|some)\s+([a-z]+)\s+of\s+(.+)$"
+)
+
+
+_LET_REST = re.compile(
+    r"^(?:let|allow)\s+(?P<who>(?:the\s+|my\s+|our\s+|your\s+)?[a-z]+)\s+(?:to\s+)?"
+    r"(?:sleep|stay|lie|nap|kip|snooze|curl up|sit|lie down|stay over|sleep over)\s+"
+    r"(?P<where>(?:on|in|upstairs|downstairs|on top of)\b.*)$"
 )
 
 
@@ -1888,6 +2074,35 @@ def _names_a_device(text: str, knowledge: Knowledge) -> bool:
     return kind is not None and knowledge.is_a(kind, "device")
 
 
+_VERB_LAST = re.compile(r"^(?P<np>[a-z][a-z' ]*?)\s+(?P<verb>[a-z]+)$")
+_NP_OPENERS = ("the ", "my ", "our ", "your ", "this ", "that ", "these ", "those ", "all ")
+_WHOLE = re.compile(r"^(?:(?:the|my|our|your|this|that|these|those|all|all the|whole|entire)\s+)+")
+
+
+def _object_first(last: re.Match[str], library: ActionLibrary, knowledge: Knowledge) -> bool:
+    """Whether a piece is a thing then a one-word verb of the library ("whole flat hoover",
+    "lounge carpet vacuum"): the verb is no describing word ("kitchen clean"), and the words
+    before it name a known thing or place, with no verb, pronoun or finite word among them."""
+    verb = last.group("verb")
+    if verb not in library.verb_heads() or verb in knowledge.adjectives:
+        return False
+    if not any(len(words) == 1 for words, _ in library.verb_phrases(verb)):
+        return False
+    words = last.group("np").split()
+    if len(words) > 5 or _base(words[0]) in library.verb_heads():
+        return False
+    if any(w in _NOT_A_THING or w in _FINITE or _CONTRACTED.match(w) for w in words):
+        return False
+    bare = _WHOLE.sub("", last.group("np"))
+    return bool(bare) and (
+        knowledge.classify(bare) is not None or bare in _VAGUE_PLACES or bare in knowledge.storeys
+    )
+
+
+_POSITIONS = frozenset(["left", "right", "middle", "end", "top", "bottom", "side", "front", "back"])
+"""Where a thing is among others ("the pot on the left"), never a place to put it."""
+
+
 def _verbless(text: str, library: ActionLibrary, knowledge: Knowledge) -> str:
     """ "Lights off", "heating on", "volume down on the tv": the command the words imply, when
     they name a known kind of thing and do not start with a verb of the library."""
@@ -1912,6 +2127,7 @@ def _verbless(text: str, library: ActionLibrary, knowledge: Knowledge) -> str:
                 for w in placed.group("place").split()
             )
             and not _names_a_room(placed.group("place"), knowledge)
+            and placed.group("place").split()[-1] not in _POSITIONS
         ):
             return f"put {placed.group('np')} {placed.group('prep')} {placed.group('place')}"
         return text
@@ -2269,7 +2485,13 @@ def _dative_role(spec: ActionSpec) -> str | None:
     if "diner" in spec.roles:
         return "diner"  # "pour Dad a glass of the red": whose glass it is poured for
     to = spec.roles.get("destination")
+    if to is not None and "place" in to.categories:
+        return None  # "show me to room 7": a place is never the one it is done for
     return "destination" if to is not None and "to" in to.preps else None
+
+
+# whose person a dative names: "pour my uncle a glass of …", "the kids a snack"
+_KIN_OWNERS = frozenset(["my", "our", "your", "his", "her", "their", "the"])
 
 
 def _dative(chunk: list[str], knowledge: Knowledge, names: bool = False) -> tuple[str, str] | None:
@@ -2284,6 +2506,11 @@ def _dative(chunk: list[str], knowledge: Knowledge, names: bool = False) -> tupl
     kind = knowledge.canonical(first)
     if kind is not None and knowledge.kind_of(kind) == "person" and chunk[1] in _SECOND_OBJECT:
         return first, " ".join(chunk[1:])
+    if first in _KIN_OWNERS and len(chunk) > 2 and chunk[2] in _SECOND_OBJECT:
+        # "pour my uncle a glass of …", "make our guests a coffee": a person word after whose
+        kin = knowledge.canonical(chunk[1])
+        if kin is not None and knowledge.kind_of(kin) == "person":
+            return f"{first} {chunk[1]}", " ".join(chunk[2:])
     if (
         names  # a verb poured or served for someone: "pour Jamie a glass of …"
         and kind is None
@@ -2415,7 +2642,10 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         return noun_phrase(serving.group(1), knowledge)
     quantified = _QUANTIFIED.match(text)
     if quantified is not None:
-        inner = noun_phrase(quantified.group(2), knowledge)
+        after = text[quantified.end(1) + 4 :]
+        # "the rest of my dinner": whose it is stays with the thing (a person's meal)
+        whose = after.split(" ", 1)[0] in ("my", "your", "his", "her", "our", "their")
+        inner = noun_phrase(after if whose else quantified.group(2), knowledge)
         single = quantified.group(1) in ("one", "any", "either")
         return replace(inner, any_one=single, plural=not single)
     each = _EVERY.match(text)
@@ -2469,6 +2699,15 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         # "room 4's tray": the owner's words are no part of the thing's name
         cut = next(k for k, w in enumerate(words) if w.endswith("'s"))
         words = words[: cut - 1] + words[cut + 1 :]
+    if possessor is not None and words[-1] in _BODY_WORDS - _SHOE_WORDS and near is None:
+        # "Dad's heel sore", "her swollen ankle", "my rash": a part or a complaint of a
+        # person's body is that person, to look at, photograph or help with
+        part = [w for w in words[1:] if not w.endswith("'s")]
+        if all(
+            w in _BODY_WORDS or w in _BODY_DESCRIBERS or w in knowledge.adjectives for w in part
+        ):
+            person = {"$speaker": "me", "$them": _OBJECT_FORM.get(words[0], "them")}
+            return noun_phrase(person.get(possessor, possessor), knowledge)
     words = [w for w in words if w not in _DETERMINERS and w not in ("other", "another")]
     while len(words) > 1 and words[-1] in _TRAILING_ADVERBS:
         words = words[:-1]  # "pop it back in the cupboard": a direction, not part of the thing
@@ -2503,6 +2742,14 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
         for start in range(max(0, len(words) - 1 - knowledge.max_words), len(words) - 1):
             found = knowledge.canonical(" ".join(words[start:-1]))
             if found is not None:
+                head_start, category = start, found
+                break
+    if category is None and len(words) > 1 and words[-1] in _RECORD_HEADS:
+        # "mum's blood sugar numbers", "his blood pressure figures": the records of what the
+        # words before name, where those are records themselves (a `process`)
+        for start in range(max(0, len(words) - 1 - knowledge.max_words), len(words) - 1):
+            found = knowledge.canonical(" ".join(words[start:-1]))
+            if found is not None and knowledge.is_a(found, "process"):
                 head_start, category = start, found
                 break
     if category is None and len(words) > 1:
@@ -2556,6 +2803,21 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     )
 
 
+# what records are called after what they record: "blood sugar numbers", "sleep stats"
+_RECORD_HEADS = frozenset(
+    {"numbers", "figures", "levels", "readings", "results", "stats", "data", "logs", "log"}
+    | {"history", "scores", "records", "chart", "charts", "graph", "graphs", "trends"}
+)
+# a part of someone's body or a complaint of it, said after whose it is ("Dad's heel sore")
+_BODY_WORDS = frozenset(
+    {"heel", "heels", "ankle", "ankles", "feet", "toe", "toes", "knee", "knees", "leg", "legs"}
+    | {"hip", "elbow", "wrist", "shoulder", "shin", "calf", "sore", "sores", "wound", "wounds"}
+    | {"rash", "ulcer", "blister", "bruise", "bruising", "swelling", "stitches", "bedsore"}
+    | {"incision", "eczema", "pressure", "graze"}
+)
+_SHOE_WORDS = frozenset(["heel", "heels"])  # "Mum's heels" are her shoes
+_BODY_DESCRIBERS = frozenset(["swollen", "sore", "infected", "bad", "left", "right", "injured"])
+_OBJECT_FORM = {"his": "him", "her": "her", "their": "them"}
 _DESIGNATOR = re.compile(r"^(?:\d{1,4}[a-z]?|[a-z]\d{1,3})$")
 """A room, bed or table number after its kind ("room 9", "bed 3b", "table c2")."""
 

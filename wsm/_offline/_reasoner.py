@@ -95,6 +95,15 @@ _OBJECTION = re.compile(
     r"|i'm still (?:watching|playing|using|reading)\b)"
 )
 _STANDING_ACTIONS = frozenset({"keep_value"})
+# "the robot can go in and get it", "you may take it", "go ahead", "feel free": leave given
+_PERMISSION = re.compile(
+    r"\b(?:the robot|robot|it)\s+(?:can|may|is allowed to)\s+"
+    r"(?!not\b|never\b)(?:go|come|get|take|have|fetch|grab|borrow|use|bring|pick|do|clean|open"
+    r"|turn|switch|put|move|tidy)\b"
+    r"|\b(?:you|u) (?:can|may) go in\b"
+    r"|\b(?:go ahead|feel free|be my guest|fine by me|i don't mind|i dont mind)\b"
+)
+_BUT_NOT = re.compile(r"\b(?:don't|dont|do not|not|never|no|but)\b(?! problem\b| mind\b)")
 # "please nobody turn the printer off tonight", "don't unplug it while I'm away": a prohibition
 # for everyone, or for a stretch of time, holds while the one who said it is out
 _STANDING_PROHIBITION = re.compile(
@@ -114,7 +123,11 @@ _HANDS_OFF = re.compile(
     r"\b(?:nobody|no one|noone|no-one|don't|dont|do not|never|please don't|pls dont)\s+"
     # "don't you touch that thermostat", "don't anyone move it": a subject said after "don't"
     r"(?:anyone\s+|you\s+|u\s+|anybody\s+|you\s+dare\s+)?"
-    r"(?:touch|change|switch|turn off|switch off|mess with|fiddle with|play with|move|use)\s+"
+    # "don't you go touching that thermostat", "don't be fiddling with it": the -ing form too
+    r"(?:go\s+|be\s+|start\s+)?"
+    r"(?:touch|change|switch|turn off|switch off|mess with|fiddle with|play with|move|use"
+    r"|touching|changing|switching|turning off|switching off|messing with|fiddling with"
+    r"|playing with|moving|using|adjusting|adjust)\s+"
     # "don't change it, I'm watching": a pronoun is the thing this command is about
     r"(?P<thing>(?:the|my|our|this|that)\s+[\w' -]+?|it|that|this|them)"
     r"(?=\s+(?:till|until|while|before|when|cos|because|as|i'm|im|pls|please)\b|[,.!?]|$)"
@@ -122,6 +135,12 @@ _HANDS_OFF = re.compile(
 )
 # a need stated by someone else, and what a command must do to go against it
 _OPPOSITE_NEEDS = {"cool": "warm", "warm": "cool"}
+# "keep it warm will you", "keep the front room nice and cosy": someone's wish for warmth where
+# they are (as a need it is the opposite of "I'm roasting")
+_WARMTH_WISH = re.compile(
+    r"\bkeep\s+(?:it|things|the\s+(?:[\w-]+\s+){0,2}?[\w-]+|this\s+place|us)\s+"
+    r"(?:nice\s+and\s+|nice\s+|lovely\s+and\s+)?(?P<way>warm|cosy|cozy|toasty|cool)\b"
+)
 _CUE_UNCERTAINTY = {"hesitation": 0.5, "confusion": 0.8, "gaze_shift": 0.3, "prosody": 0.3}
 _MAX_REQUESTS = 5
 _DIGITS = re.compile(r"(-?\d+(?:\.\d+)?)\s*(.*)$")
@@ -553,6 +572,10 @@ class OfflineReasoner(Reasoner):
                     ref = _the_one_attended(ref, attended)
                 if ref.status == "unresolved" and singular:
                     ref = self._playing(ref, role_spec.categories, w)
+                if ref.status == "unresolved" and np.text in _POINTING and role_spec.categories:
+                    # "water these", nothing named or pointed at: the one thing here the verb
+                    # takes (several or none: asked)
+                    ref = self._the_one_that_fits(ref, role_spec.categories, w, excluded + taken)
                 elif (
                     ref.status == "virtual"
                     and ref.category == "media"
@@ -564,6 +587,10 @@ class OfflineReasoner(Reasoner):
                     ref = _not_where_it_already_is(ref, taken, w)
                 if ref.status == "ambiguous" and role_spec.categories == ("device",):
                     ref = _the_one_device(ref, w)
+                if ref.status == "ambiguous" and _ANIMATE.intersection(role_spec.categories):
+                    # "let biscuit out", a dog called Biscuit and a packet of biscuits: a role
+                    # only a person or an animal fills means the one living candidate
+                    ref = _the_one_living(ref, role_spec.categories, w, self.knowledge)
                 if role_spec.made and np.pronoun is None and np.category is not None:
                     # "make Jean some toast": what is made is a kind, not a thing already here
                     ref = Referent(np.text, [], category=np.category, status="virtual")
@@ -697,6 +724,18 @@ class OfflineReasoner(Reasoner):
         ]
         return found[0] if len(found) == 1 else None
 
+    def _the_one_that_fits(
+        self, ref: Referent, categories: tuple[str, ...], w: WorldState, excluded: tuple[str, ...]
+    ) -> Referent:
+        """The one object or device of the role's kinds in the scene, else ``ref`` as it was."""
+        if _TOO_BROAD_ROLES.intersection(categories):
+            return ref
+        flt = EntityFilter(categories=categories, kinds=("object", "device"), exclude=excluded)
+        ids = [
+            e.id for e in matching_entities(flt, KnowledgeView(w, self.knowledge), self.knowledge)
+        ]
+        return Referent(ref.noun, ids, status="found") if len(ids) == 1 else ref
+
     def _playing(self, ref: Referent, categories: tuple[str, ...], w: WorldState) -> Referent:
         """ "It's way too loud, turn it down", nothing named before: one of the devices the
         role takes, and the one that is playing once their states are read (the only one
@@ -801,6 +840,12 @@ class OfflineReasoner(Reasoner):
             return None
         if default == "$speaker":
             return Referent(speaker, [speaker], status="speaker")
+        if default.startswith("$the_one:"):  # "mop the kitchen": the robot mop, if there is one
+            flt = EntityFilter(categories=(default.removeprefix("$the_one:"),))
+            found = matching_entities(flt, KnowledgeView(w, self.knowledge), self.knowledge)
+            if len(found) != 1:
+                return None
+            return Referent(found[0].label, [found[0].id], found[0].category, status="found")
         if default.startswith("$the:"):  # "microwave the egg": in the microwave
             category = default.removeprefix("$the:")
             flt = EntityFilter(categories=(category,))
@@ -1433,6 +1478,10 @@ class OfflineReasoner(Reasoner):
     def _applies(self, app: Applicability, f: _Frame, w: WorldState) -> bool:
         if app.with_actions and not set(app.with_actions) & set(f.siblings):
             return app.negate
+        if app.verbs and not any(
+            f.clause.verb == v or f.clause.verb.startswith(v + " ") for v in app.verbs
+        ):
+            return app.negate
         if app.policy and not any(
             all(w.value(p.id, k) == v for k, v in app.policy.items()) for p in w.policies()
         ):
@@ -1796,6 +1845,15 @@ class OfflineReasoner(Reasoner):
             if u.speaker != context.speaker:
                 latest[u.speaker] = u.text
         for speaker, text in latest.items():
+            if (
+                _PERMISSION.search(normalise(text))
+                and not _OBJECTION.match(text.strip().lower())
+                and not _BUT_NOT.search(normalise(text))
+            ):
+                # "fine, the robot can go in and get it", "go ahead and take it": leave given
+                # to do what is asked, not a request of their own for someone else's outcome
+                # ("you can go in but don't touch my laptop" still says what not to do)
+                continue
             parsed = parse(text, self.library, self.knowledge)
             effects: list[Effect] = []
             standing = False
@@ -1830,6 +1888,11 @@ class OfflineReasoner(Reasoner):
                 # "I'm roasting in here" from someone beside the heating this command turns up:
                 # they want the opposite of what it does, so it is against this command
                 effects = self._opposite_need(parsed.purposes, speaker, frames, w)
+            if not effects and frames and (wish := _WARMTH_WISH.search(normalise(text))):
+                # "keep it warm will you", "keep the place cool": a standing wish for warmth
+                # (or coolness) where they are, against a command that does the opposite
+                felt = "warm" if wish.group("way") in ("warm", "cosy", "cozy", "toasty") else "cool"
+                effects = self._opposite_need([felt], speaker, frames, w)
             if not parsed.clauses and _OBJECTION.match(text.strip().lower()):
                 # "No! I'm still watching my show": no command of their own, but against this
                 # one, whatever it would change
@@ -1861,10 +1924,26 @@ class OfflineReasoner(Reasoner):
             if f.clause.negated or self._warms(f, w) not in wanted:
                 continue
             theme = f.bindings.get("theme")
-            if theme is None or self._room_of(theme, w) not in where:
+            whole = theme is not None and self._heats_home(theme, w)
+            if whole:
+                # the central heating warms every room indoors, not the garden
+                where = {
+                    r
+                    for r in where
+                    if (e := w.entity(r)) is None
+                    or not self.knowledge.is_a(e.category or "", "outdoors")
+                }
+            if theme is None or (not whole and self._room_of(theme, w) not in where):
                 continue  # "I'm roasting" out in the garden says nothing of the lounge
+            if whole and not where:
+                continue  # the central heating warms the home: only someone at home is against
             out.extend(e.model_copy(update={"negated": True}) for e in self._effects(f))
         return out
+
+    def _heats_home(self, entity_id: str, w: WorldState) -> bool:
+        """A thermostat (the central heating) heats every room, not only the one it is in."""
+        entity = w.entity(entity_id)
+        return entity is not None and self.knowledge.is_a(entity.category or "", "thermostat")
 
     def _warms(self, f: _Frame, w: WorldState) -> str | None:
         """Whether a command makes a room warmer ("warm") or cooler ("cool"): its purpose, a
@@ -1875,11 +1954,13 @@ class OfflineReasoner(Reasoner):
         if theme is None:
             return None
         kind = theme.category or theme.id
-        if f.clause.action == "switch_on":
-            if self.knowledge.is_a(kind, "heater"):
-                return "warm"
+        if f.clause.action in ("switch_on", "switch_off"):
+            on = f.clause.action == "switch_on"
+            # "knock the heating off": switching the warmth off cools the room, as a fan warms
+            if self.knowledge.is_a(kind, "heater") or self.knowledge.is_a(kind, "thermostat"):
+                return "warm" if on else "cool"
             if self.knowledge.is_a(kind, "fan") or self.knowledge.is_a(kind, "air_conditioner"):
-                return "cool"
+                return "cool" if on else "warm"
         for e in self._effects(f):
             if "temp" not in e.attribute:
                 continue
@@ -2194,6 +2275,10 @@ class OfflineReasoner(Reasoner):
                 # a hub that reports "status: idle" says whether it is running: read the
                 # states that imply the attribute too (the `states` table of knowledge.json)
                 reads.extend((entity, s) for s in self.knowledge.state_implies(attribute))
+                if spec.channel in (Channel.STAKEHOLDER, Channel.POLICY):
+                    # a consent or record filed under another name ("consent_robot_enter_room")
+                    aliases = self.knowledge.attribute_aliases.get(attribute, ())
+                    reads.extend((entity, a) for a in aliases)
         if spec.check == "ObserveAttributes":
             pred = c.predicate.model_dump()
             reads.append((pred.get("entity", ""), pred.get("attribute", "")))
@@ -2279,7 +2364,10 @@ def _quieter(said: Sequence[Effect]) -> bool:
     return any(e.attribute == "volume" and e.value == "lower" for e in said)
 
 
-_AT_THE_DOOR_CUE = re.compile(r" (?:her|him|them|they|she|he) ")
+_AT_THE_DOOR_CUE = re.compile(
+    r" (?:her|him|them|they|she|he|someone|somebody"
+    r"|the (?:man|woman|lady|gentleman|bloke|guy|chap|fella|person|caller|visitor)) "
+)
 _ENTRANCES = frozenset(
     ["porch", "doorstep", "front door", "front step", "entrance", "entryway", "driveway", "gate"]
 )
@@ -2290,6 +2378,31 @@ def _the_one_device(ref: Referent, w: WorldState) -> Referent:
     with operations): a role that only a device can fill means the one candidate that is
     connected, if just one is."""
     left = [i for i in ref.ids if _operable(i, w)]
+    if len(left) == 1 and len(left) < len(ref.ids):
+        flt = ref.filter
+        if flt is not None:
+            dropped = tuple(i for i in ref.ids if i not in left)
+            flt = flt.model_copy(update={"exclude": (*flt.exclude, *dropped)})
+        return replace(ref, ids=left, status="found", filter=flt)
+    return ref
+
+
+_ANIMATE = frozenset(["animal", "person"])
+
+
+def _the_one_living(
+    ref: Referent, categories: tuple[str, ...], w: WorldState, knowledge: Knowledge
+) -> Referent:
+    """The one candidate that is a person or an animal of the role's categories, if just one is
+    ("let Biscuit out": the dog, not the biscuits)."""
+    left = []
+    for i in ref.ids:
+        e = w.entity(i)
+        kind = "person" if e is not None and e.kind == "person" else None
+        if e is not None and kind is None and e.category:
+            kind = knowledge.canonical(e.category) or e.category
+        if kind is not None and any(knowledge.is_a(kind, c) for c in categories if c in _ANIMATE):
+            left.append(i)
     if len(left) == 1 and len(left) < len(ref.ids):
         flt = ref.filter
         if flt is not None:
@@ -2418,6 +2531,10 @@ def _among_attended(
     return Referent("thing", things, status="ambiguous", filter=flt)
 
 
+_POINTING = frozenset(["this", "that", "these", "those", "them", "it"])
+"""Words that point at a thing rather than name it."""
+_TOO_BROAD_ROLES = frozenset(["object", "thing", "entity", "place", "room", "person"])
+"""Role kinds so broad that one thing of them in view is no reason to take it as meant."""
 _PLAYERS = ("speaker", "tv", "radio")
 """Kinds of device that play music or a show: what "turn the music up" sets."""
 

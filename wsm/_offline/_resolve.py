@@ -15,6 +15,10 @@ from ._parse import CLOCK_WORD, TAIL_PREPS, NounPhrase, noun_phrase, tail_cuts
 __all__ = ["Referent", "resolve"]
 
 _NON_REFERENTS = ("robot", "policy")
+_FACES = frozenset(
+    ["glass", "door", "front", "top", "side", "sides", "screen", "window", "surface", "panel"]
+)
+"""Words for a face or part of a thing ("the fish tank glass"): with the thing said before."""
 _GENERIC_PLACES = frozenset({"room", "place", "outdoors"})
 """Place kinds too broad for a word to name one place by its kind ("the room light")."""
 
@@ -164,6 +168,14 @@ def resolve(
                 return part  # clarify the part that fails, by its own words
         ids = list(dict.fromkeys(i for part in parts for i in part.ids))
         return Referent(np.text, ids, status="found", plural=True)
+    if (
+        np.possessor is None
+        and np.modifiers
+        and np.modifiers[0][-1:] == "s"
+        and np.modifiers[0] not in knowledge.adjectives
+        and knowledge.canonical(np.modifiers[0]) is None
+    ):
+        np = _unmarked_possessive(np, world)
     if np.text in _FEMININE and prefer and antecedents:
         # "fire up the quad and let her tick over", "fill her up": a vehicle or an engine just
         # named is "her" when the role takes a thing, not a person
@@ -220,9 +232,11 @@ def resolve(
         and not np.other
         and (np.pronoun in ("them", "those", "these") or np.text in ("those", "these"))
     ):
-        return _held_there(np, world, knowledge, speaker, antecedents, excluded)
+        there = _held_there(np, world, knowledge, speaker, antecedents, excluded)
+        return _pointed_at(np, there, world, antecedents)
     if np.pronoun == "one" and not np.other and np.near is not None:
-        return _one_near(np, world, knowledge, speaker, antecedents, excluded)
+        there = _one_near(np, world, knowledge, speaker, antecedents, excluded)
+        return _pointed_at(np, there, world, antecedents)
     if "one" in (np.pronoun, np.head) and np.adjectives and not np.other and np.near is None:
         described = _described_one(np, world, antecedents, excluded)
         if described is not None:
@@ -322,6 +336,25 @@ def resolve(
     candidates = [
         e for e in matching_entities(flt, view, knowledge) if e.kind not in _NON_REFERENTS
     ]
+    if candidates and np.possessor and np.category and knowledge.is_a(np.category, "food"):
+        # "the rest of my dinner", "Dad's lunch": a person's meal is never the pet food (the
+        # cat's dinner, said so, still is)
+        candidates = [
+            e
+            for e in candidates
+            if not knowledge.is_a(e.category or "", "pet_food") or not _a_persons(np, world)
+        ]
+        if not candidates and np.head in _MEALS:
+            # "my dinner", "his lunch", none seen on its own: the one plate or bowl of food
+            plates = [
+                e
+                for e in world.entities()
+                if e.id not in exclude
+                and knowledge.is_a(e.category or "", "dishware")
+                and world.value(e.id, "contains")
+            ]
+            if len(plates) == 1:
+                return Referent(np.text, [plates[0].id], np.category, "found", contents=True)
     said = {n.lower() for n in names}
     if by_size and flt.most_specific and not any(_called_so(e, said) for e in candidates):
         # no "big knife" is called so: every one of the kind is compared by size
@@ -486,6 +519,24 @@ def resolve(
         if head_named:
             candidates = [*candidates, *head_named]
             flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in candidates))})
+    if not candidates and np.modifiers and not np.possessor and np.head in _FACES:
+        # "the fish tank glass", "the oven door", "the fridge front": a face of the thing the
+        # words before it name is that thing (not another thing named with the same word)
+        whole = knowledge.classify(" ".join(np.modifiers))
+        faced = (
+            [
+                e
+                for e in matching_entities(
+                    EntityFilter(categories=(whole,), exclude=exclude, near=near), view, knowledge
+                )
+                if e.kind not in _NON_REFERENTS
+            ]
+            if whole is not None and not knowledge.is_a(whole, "room")
+            else []
+        )
+        if faced:
+            candidates = faced
+            flt = flt.model_copy(update={"names": (*flt.names, *(e.id for e in faced))})
     if not candidates and np.head and " " not in np.head:
         # "that limescale stuff", "the bedtime thing": the one word is part of a thing's name;
         # "the tomatoes" with nothing filed as one: the "tomato plants" (the word, its kind
@@ -676,6 +727,14 @@ def resolve(
             recovered = again(respelled)
             if recovered.status in ("found", "ambiguous"):
                 return replace(recovered, noun=np.text)
+    if not narrowed and np.possessor == "$speaker" and np.head in _KIN_WORDS and not np.plural:
+        # "my uncle", "my nan" with nobody filed so: the one other person here, else the one
+        # resident (as for "dad's room")
+        folk = [e.id for e in world.entities() if e.kind == "person" and e.id != speaker]
+        if len(folk) > 1:
+            folk = [i for i in folk if world.value(i, "role") == "resident"]
+        if len(folk) == 1:
+            return Referent(np.text, folk, "person", "found")
     if not narrowed:
         status = "virtual" if np.category else "missing"
         return Referent(np.text, [], np.category, status, full, plural, np.adjectives)
@@ -745,7 +804,12 @@ def _respelled(np: NounPhrase, world: WorldState, knowledge: Knowledge) -> NounP
     words = np.text.split()
     if words[-1] != head:
         return None
-    return noun_phrase(" ".join([*words[:-1], word]), knowledge)
+    # "his evening tabelts": the respelled phrase is still his (and still where it was said)
+    return replace(
+        noun_phrase(" ".join([*words[:-1], word]), knowledge),
+        possessor=np.possessor,
+        near=np.near,
+    )
 
 
 def _possessor(
@@ -781,12 +845,30 @@ def _possessor(
     return found[0] if len(found) == 1 else None
 
 
+def _a_persons(np: NounPhrase, world: WorldState) -> bool:
+    """Whether a possessive names a person ("my", "Dad's", "Jo's"), not an animal ("Rex's")."""
+    if np.possessor in ("$speaker", "$them"):
+        return True
+    word = (np.possessor or "").lower()
+    return not any(
+        e.kind != "person" and word in (e.id.lower(), e.name.lower())
+        for e in world.entities()
+        if e.kind in _ANIMATE
+    )
+
+
 _KIN_POSSESSORS = frozenset(
     [
         *("mum", "mom", "mam", "mummy", "mother", "dad", "daddy", "father", "nan", "nana"),
         *("nanna", "gran", "granny", "grandma", "grandad", "grandpa", "grandmother"),
         *("grandfather", "husband", "wife", "auntie", "aunt", "uncle"),
     ]
+)
+
+
+# "my uncle", "my gran": kin said with "my", a person though nobody is filed under the word
+_KIN_WORDS = _KIN_POSSESSORS | frozenset(
+    ["uncle", "aunt", "auntie", "aunty", "cousin", "niece", "nephew", "brother", "sister"]
 )
 
 
@@ -801,6 +883,25 @@ def _named_place(word: str | None, world: WorldState) -> str | None:
         if e.kind not in _ANIMATE and said in (e.id.lower().replace("_", " "), e.name.lower())
     ]
     return found[0] if len(found) == 1 else None
+
+
+def _unmarked_possessive(np: NounPhrase, world: WorldState) -> NounPhrase:
+    """ "Ellas room", "toms mug", "james charger": a possessive typed without its apostrophe,
+    where the word (or it less its "s") is what someone here is called."""
+    word = np.modifiers[0]
+    if len(word) < 4 or not word.isalpha():
+        return np
+    people = [e for e in world.entities() if e.kind in _ANIMATE]
+    for stem in (word[:-1], word):
+        if any(stem in _person_names(e, world) for e in people):
+            said = f"{stem}'s"
+            return replace(
+                np,
+                text=re.sub(rf"\b{word}\b", said, np.text, count=1),
+                modifiers=[said, *np.modifiers[1:]],
+                possessor=stem,
+            )
+    return np
 
 
 def _person_names(person: Entity, world: WorldState) -> set[str]:
@@ -933,6 +1034,8 @@ def _modified(
 
 
 _WHAT_IS_LEFT = frozenset(["leftover", "left-over", "remaining", "spare", "extra", "usual"])
+_MEALS = frozenset(["dinner", "lunch", "breakfast", "supper", "brunch", "meal", "food"])
+"""A person's meal ("my dinner"): what is on their plate or in their bowl."""
 _TITLE_WORDS = frozenset(["mr", "mrs", "ms", "miss", "dr", "mr.", "mrs.", "ms.", "dr."])
 _UPPER = frozenset(["upstairs", "up", "upper", "first", "first floor", "1", "top", "top floor"])
 _LOWER = frozenset(["downstairs", "down", "ground", "ground floor", "0", "lower", "basement"])
@@ -1036,6 +1139,23 @@ def _one_near(
     ]
     status = "found" if len(ids) == 1 else "ambiguous" if ids else "missing"
     return Referent(np.text, ids, status=status, filter=flt)
+
+
+_DEICTIC = frozenset({"this", "that", "these", "those", "them", "it"})
+
+
+def _pointed_at(
+    np: NounPhrase, there: Referent, world: WorldState, antecedents: list[str]
+) -> Referent:
+    """ "Give these a rinse under the tap", "pop that under the grill": where nothing is found
+    at the place, the place is where to do it, and "these" what was just named, pointed at or
+    held (else what was found there)."""
+    if there.status == "found" or np.text not in _DEICTIC:
+        return there
+    if not antecedents and not isinstance(world.value("robot", "holding"), str):
+        return there
+    pointed = _pronoun(replace(np, near=None), world, antecedents)
+    return pointed if pointed.status == "found" else there
 
 
 def _held_there(
@@ -1269,7 +1389,7 @@ def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Refer
     return Referent(np.text, [], status="unresolved")
 
 
-_HELD_PRONOUNS = frozenset({"it", "that", "this"})
+_HELD_PRONOUNS = frozenset({"it", "that", "this", "these", "those", "them"})
 
 
 def _plurals(word: str) -> list[str]:
