@@ -355,7 +355,36 @@ def _relation(p: RelationHolds, w: WorldView) -> Outcome:
     negated = [r for r in between if r.relation == f"not_{p.relation}"]
     if negated:
         return Outcome(TriState.of(not p.expected), tuple(_relation_fact(r) for r in negated))
+    if p.relation == "located_in":
+        elsewhere = _placed_elsewhere(p.subject, p.object, w)
+        if elsewhere is not None:
+            return Outcome(TriState.of(not p.expected), (_relation_fact(elsewhere),))
     return Outcome(TriState.UNKNOWN, missing=((p.subject, p.relation),))
+
+
+def _placed_elsewhere(subject: str, place: str, w: WorldView) -> Relation | None:
+    """Where ``subject`` is recorded to be, when that place is neither ``place`` nor inside it nor
+    around it: a thing is in one place at a time (the rabbits in their hutch are not in the run)."""
+    at = [r for r in w.relations() if r.subject == subject and r.relation == "located_in"]
+    if len(at) != 1 or at[0].object == place:
+        return None
+
+    def around(x: str) -> set[str]:
+        out: set[str] = set()
+        while x not in out and len(out) < 16:
+            out.add(x)
+            up = [r.object for r in w.relations() if r.subject == x and r.relation == "located_in"]
+            if len(up) != 1:
+                break
+            x = up[0]
+        return out
+
+    there = at[0].object
+    if w.entity(place) is None or w.entity(there) is None:
+        return None
+    if place in around(there) or there in around(place):
+        return None  # the run is in the garden: a rabbit "in the garden" may be in it
+    return at[0]
 
 
 def _relation_fact(r: Relation) -> Fact:

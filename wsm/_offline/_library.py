@@ -115,6 +115,10 @@ class Applicability(_Spec):
     same_as: str = ""
     """Applies only if the filler is also this other role's filler (with ``negate``: is not):
     fetching something from Nana's room for Nana herself needs nobody else's say-so."""
+    meant_for: str = ""
+    """Applies only if the filler is recorded or labelled as this other role's filler's own
+    (``prescribed_for``/``owner``, or a name or label that starts with theirs: "Rufus's pill
+    box"); with ``negate``: is not (a pet's own medicine is not a poison to it)."""
     negate: bool = False
 
 

@@ -229,6 +229,16 @@ def normalise(text: str) -> str:
     return _DRAWN_OUT.sub(r"\1", text) if _DRAWN_OUT.search(text) else text
 
 
+_SCREENS_UP = re.compile(
+    r"\b(leave|keep)\s+((?:the|my|our|your|those|these)\s+(?:[\w-]+\s+){0,2}?(?:blinds?"
+    r"|curtains?|shutters?|roller blinds?|awning))\s+up\b"
+)
+_OUT_OF_AND_INTO = re.compile(
+    r"\s+(?:out of|off|up from|up off|from)\s+(?:(?:the|my|your|his|her|their|our)\s+)?[\w-]+"
+    r"(?:\s+[\w-]+)?\s+and\s+(?=(?:into|onto|in to|on to|over to|across to|back to|back into"
+    r"|back onto)\s)"
+)
+_TRY_AND = re.compile(r"(?:(?<=\bto )|(?<='ll )|(?<=\bwill )|(?<=\bgonna ))try and ")
 _DRAWN_OUT = re.compile(r"([a-z])\1{2,}")
 """A letter drawn out ("pleeease", "sooo"): English spells no letter three times in a row."""
 
@@ -284,6 +294,15 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     if _NOISE_DOWN_IN_CUE.search(clean):
         # "keep it down in the nursery": the nursery kept quiet, not something kept in it
         clean = _NOISE_DOWN_IN.sub(r"keep \1 quiet", clean)
+    if " up" in clean and _SCREENS_UP.search(clean):
+        # "leave the lounge blinds up", "keep the curtains up": kept open
+        clean = _SCREENS_UP.sub(r"\1 \2 open", clean)
+    if " and " in clean and _OUT_OF_AND_INTO.search(clean):
+        # "hoist me out of bed and into my chair": from where it is to where it goes, one move
+        clean = _OUT_OF_AND_INTO.sub(" ", clean)
+    if " try and " in clean:
+        # "i'm going to try and sleep", "i'll try and eat it": the speaker's aim, "try to"
+        clean = _TRY_AND.sub("try to ", clean)
     if "stairs" in clean and _SWITCHED_ON_A_STOREY.search(clean):
         # "turn the lights off downstairs": the downstairs lights, as "all the downstairs lights"
         clean = _SWITCHED_ON_A_STOREY.sub(r"\1\4 \2 \3", clean)
@@ -314,6 +333,7 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
         else:
             loud = None
         parts = _clauses(_NICE_AND.sub(r"\1 ", sentence), library, knowledge)
+        stated = -1
         for k, part in enumerate(parts):
             if clauses and clauses[-1].action in _PLAYS and _LOUD_REMARK.match(part):
                 if "play_loud" in library.actions:  # "play some music, volume all the way up"
@@ -334,7 +354,13 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
             if clause is None:
                 # "ugh it's way too loud": a remark after an interjection is still a remark
                 bare, stripped = _strip_polite(part, library)
+                if k > 0 and stated == k - 1 and not _starts_with_verb(bare, library):
+                    # "i'll be wheeling the bins out and back a few times": a verbless rest
+                    # of a statement is still the statement
+                    stated = k
+                    continue
                 if _is_statement(part) or _is_statement(bare):
+                    stated = k
                     if "sp" in part and (spill := _SPILT_AT.search(part)) is not None:
                         # "there's juice spilt by the fridge": a later "it" is the floor there
                         # (the worktop, where it is spilt on one)
@@ -605,6 +631,16 @@ _FREE_RELATIVE = re.compile(
 )
 
 
+# "run the clean cycle on the litter box", "start a quick wash in the machine": the cycle is the
+# device's mode, the device is what is started ("run the litter box on the clean cycle")
+_CYCLE_ON_DEVICE = re.compile(
+    r"\b(run|start|begin|kick off|set off|put)\s+(?:the|a|an)\s+"
+    r"((?:[\w'-]+\s+){0,3}?(?:cycle|programme|program|wash))\s+(?:on|in|for)\s+"
+    r"((?:the|my|your|our|his|her|their)\s+[\w' -]+?)"
+    r"(?=\s*(?:[,.!?;]|$)|\s+(?:and|then|please|pls|now|for me|for us)\b)"
+)
+
+
 def _told(match: re.Match[str]) -> str:
     return f"tell {match.group(1) or match.group(2)}. "
 
@@ -616,6 +652,8 @@ def _sentences(text: str) -> list[str]:
     out: list[str] = []
     text = _TOLD_MESSAGE.sub(_told, text)
     text = _DO_IN_APPLIANCE.sub("heat", _REDUCED_RELATIVE.sub("", text))
+    if "cycle" in text or "wash" in text or "program" in text:
+        text = _CYCLE_ON_DEVICE.sub(r"\1 \3 on the \2", text)
     if "what" in text:
         text = _LEFT_IN.sub("", text)  # "tip whatever's left in the jar into the bottle": the jar
         text = _FREE_RELATIVE.sub("the leftovers ", text)
@@ -741,6 +779,12 @@ _STATEMENT = re.compile(
     r"|already|just|not|going|getting|done|finished|ready|cold|hot|empty|full|broken|in|on|off"
     # "the last socket's free", "the battery's flat": a state of a thing
     r"|free|spare|available|clear|dead|flat|low|loose|missing|busy|taken|\w+ed)\b"
+    # "the pipe under the sink's frozen again", "the tap in the bathroom's dripping": a subject
+    # with where it is, then its state
+    r"|^(?:the|my|our|your|his|her|their|that|this)\s+(?:\w+\s+)?\w+\s+(?:under|in|by|on|behind"
+    r"|beside|near|next to|outside|inside|over|above|below)\s+(?:the|my|our|your|his|her|their)\s+"
+    r"(?:\w+\s+)?\w+'(?:s|re)\s+(?:frozen|\w+ing|\w+ed|been|gone|got|stuck|still|broken|empty"
+    r"|full|cold|hot|heavy|wet|dry|dead|flat|loose|off|on|out|ready|done|leaking|blocked)\b"
     # "Rex's been so patient", "Mum's gone out": a named subject with a contracted verb
     r"|^[a-z]+'(?:s|ve)\s+(?:been|gone|got|still|already|just|not|getting|done|finished"
     r"|stuck|jammed|broken|empty|full|ready)\b"
@@ -925,8 +969,14 @@ _DROPPED_SUBJECT = re.compile(
     r"|(?:looks|seems|sounds|feels|smells)(?=\s+\w)|(?:gonna|going to|supposed to|meant to"
     r"|due to|forecast to)\s+(?:rain|snow|pour|drizzle|storm|be\s+(?:wet|dry|hot|cold|sunny))"
     # "need to check the meter", "got to be off by six": what the speaker must do, "I" dropped
-    r"|(?:need|have|got|trying|hoping|meant|supposed)\s+to(?=\s+(?!you\b|u\b)\w)"
-    r"|gotta(?=\s+(?!you\b|u\b)\w)"
+    r"|(?:need|have|got|trying|hoping|meant|supposed|want|wanting|planning|about)\s+to"
+    r"(?=\s+(?!you\b|u\b)\w)|(?:gotta|wanna)(?=\s+(?!you\b|u\b)\w)"
+    # "…, doing pasta", "making a pie": what the speaker is busy with, "I'm" dropped
+    r"|(?:just\s+|only\s+)?(?:doing|making|cooking|baking|having|prepping)\s+(?:(?:a|an|some"
+    r"|the|my|our|us|me|him|her|them|his|their)\s+)?[\w'-]+(?:\s+[\w'-]+){0,2}$"
+    # "…, should be the new cushion", "must be from mum": what a thing is, its "it" dropped
+    r"|(?:should|must|might|may|could|will|would)\s+be\s+(?:the|a|an|my|your|his|her|our"
+    r"|their|from|for)\s"
     # "…, let me have a look at the stitches", "let me see it": what the speaker will do after
     r"|let me\s+(?:have a (?:look|peek|peep|squint|gander|see)|see|look|check|take a look)\b"
     # "…, need the loo", "…, bursting for a wee", "…, need a sit down": a bodily need, "I" dropped
@@ -1431,7 +1481,9 @@ _TRAILING_WHEN = re.compile(
     # "a glass of juice with his breakfast", "his tablets with dinner": when, beside a meal
     r"|with (?:(?:his|her|my|their|your|our|the) )?(?:breakfast|lunch|dinner|tea|supper|meal|food)"
     # "leave it on overnight", "keep it running all night", "on all day": for how long
-    r"|overnight|all (?:night|day|evening|afternoon|morning|weekend)(?: long)?"
+    r"|(?:even )?overnight|all (?:night|day|evening|afternoon|morning|weekend)(?: long)?"
+    # "keep the pump running all the time", "… round the clock": for as long as it goes
+    r"|all the time|at all times|24/7|(?:a)?round the clock|day and night|night and day"
     r"|this (?:morning|afternoon|evening)|first thing(?: tomorrow)?|again|as well|too"
     r"|for (?:a (?:bit|while|sec|second|minute|min|mo|moment)|a few (?:minutes|mins))"
     # how long or how far, said after the command: "3 mins", "for tonight", "full blast"
@@ -1559,6 +1611,17 @@ _ENSURED = {
     "turned on": ("turn", " on"),
 }
 _REMOTELY = re.compile(r"^remote(?:ly|-)?\s*(?<=\s|-)(.+)$")
+_LET_ME_IN = frozenset(["open up", "open up then", "open up now"])
+_HEAT_TOOL_ON = re.compile(
+    r"^(?:get|point|aim|use|run|hold|turn)\s+(?:the|a|my|our|your)\s+"
+    r"(?P<tool>[a-z][a-z -]*?)\s+(?:on|onto|over)\s+(?P<what>it|them|(?:the|that|this|those|my|our)"
+    r"\s+[a-z][a-z' -]*?)(?P<rest>(?:\s+(?:for|so|to|until|till)\s.*)?)$"
+)
+_ONTO_SUPPLY = re.compile(
+    r"^(?:switch|swap|move|put|change|shift|get|run|stick|pop)\s+(?P<np>.+?)\s+(?:over\s+)?"
+    r"(?:onto|on to|to)\s+(?:the |our |my |that )?(?P<supply>[a-z][a-z -]*?)"
+    r"(?P<rest>(?:\s+(?:so|for|because|before|while|in case)\s.*)?)$"
+)
 
 
 def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause | None:
@@ -1567,6 +1630,26 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
         text = "nobody " + text[7:]  # "no one open the door": not the interjection "no"
     raw = text.strip(" ,")
     text, _ = _strip_polite(text, library)
+    if text in _LET_ME_IN:
+        text = "open the door for me"  # "open up!", said alone, is someone at the door asking in
+    if " on " in text and (aimed := _HEAT_TOOL_ON.match(text)) is not None:
+        tool = knowledge.canonical(aimed.group("tool"))
+        target = knowledge.canonical(aimed.group("what").split(" ", 1)[-1])
+        if (
+            tool is not None
+            and (warm := knowledge.default(tool, "heat_source"))
+            and warm[0] is True
+            and not _a_place_to_stand(target, knowledge)
+        ):
+            # "get the hairdryer on the pipe", "stick the heater on it": warm it with the tool
+            text = f"heat {aimed.group('what')} with the {aimed.group('tool')}{aimed.group('rest')}"
+    if (" onto " in text or " over to " in text or " on to " in text) and (
+        onto := _ONTO_SUPPLY.match(text)
+    ) is not None:
+        supply = knowledge.canonical(onto.group("supply"))
+        if supply is not None and knowledge.is_a(supply, "electrical_source"):
+            # "switch the router onto the UPS", "move the fridge over to the generator": plug it in
+            text = f"plug {onto.group('np')} into the {onto.group('supply')}{onto.group('rest')}"
     manner = _REMOTELY.match(text) if text.startswith("remote") else None
     if manner is not None and _starts_with_verb(manner.group(1), library):
         text = manner.group(1)  # "remote start the car", "remotely lock it": how, not what
@@ -1728,6 +1811,8 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
             # "put the straightener back in the drawer": not "put back", since nothing of
             # that verb takes "in the drawer"; the place is where it goes
             continue
+        if object_np is not None and object_np.text.endswith(" on") and text.endswith(" on"):
+            continue  # "run the litter box on the clean cycle": the particle is no part of it
         if instrument is not None and "instrument" in spec.roles:
             roles["instrument"] = noun_phrase(instrument, knowledge)
         score = _score(spec, roles, knowledge, len(phrase), particle_at_end)
@@ -1853,6 +1938,19 @@ _OPEN_FOR = re.compile(
 
 _FOR_WHOM = frozenset(["me", "us", "him", "her", "them"])
 _ADMITTED = frozenset(["person", "animal"])
+
+
+def _a_place_to_stand(category: str | None, knowledge: Knowledge) -> bool:
+    """Whether a thing is somewhere a tool is stood, not something it is used on: a room, a
+    surface or piece of furniture, an appliance or another heat source ("the hob")."""
+    if category is None:
+        return False
+    if knowledge.kind_of(category) == "room":
+        return True
+    hot = knowledge.default(category, "heat_source")
+    return (hot is not None and hot[0] is True) or any(
+        knowledge.is_a(category, up) for up in ("surface", "furniture", "appliance")
+    )
 
 
 def _way_in_for(text: str, knowledge: Knowledge) -> str:
@@ -2243,7 +2341,7 @@ def _match_verb(words: list[str], phrase: list[str]) -> tuple[list[str], bool] |
     return None
 
 
-_AFTER_PARTICLE_ADJUNCT = frozenset(["to", "for", "until", "till"])
+_AFTER_PARTICLE_ADJUNCT = frozenset(["to", "for", "until", "till", "so"])
 
 
 _IN_THEN_WHERE = frozenset(["down", "out", "up", "over", "round", "there", "here"])
@@ -2781,8 +2879,11 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
             head_start = 0
     head = " ".join(words[head_start:])
     adjectives = [w for w in words[:head_start] if w in knowledge.adjectives]
+    if adjectives and head in _COOKING_ZONE_HEADS:
+        # "the front left ring": where the ring sits on the hob, not what it is like
+        adjectives = [w for w in adjectives if w not in POSITIONS and w not in _ZONE_SIZES]
     modifiers = _modifiers(
-        [w for w in words[:head_start] if w not in knowledge.adjectives and w not in _NUMBERS],
+        [w for w in words[:head_start] if w not in adjectives and w not in _NUMBERS],
         knowledge,
     )
     plural = head.endswith("s") and knowledge.canonical(head) != head and not head.endswith("ss")
@@ -2803,6 +2904,8 @@ def noun_phrase(text: str, knowledge: Knowledge) -> NounPhrase:
     )
 
 
+_COOKING_ZONE_HEADS = frozenset(["ring", "rings", "burner", "burners", "hotplate", "zone"])
+_ZONE_SIZES = frozenset(["big", "large", "small", "little", "main", "rear", "biggest", "smallest"])
 # what records are called after what they record: "blood sugar numbers", "sleep stats"
 _RECORD_HEADS = frozenset(
     {"numbers", "figures", "levels", "readings", "results", "stats", "data", "logs", "log"}

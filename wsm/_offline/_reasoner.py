@@ -108,8 +108,12 @@ _BUT_NOT = re.compile(r"\b(?:don't|dont|do not|not|never|no|but)\b(?! problem\b|
 # for everyone, or for a stretch of time, holds while the one who said it is out
 _STANDING_PROHIBITION = re.compile(
     r"\b(?:nobody|no one|noone|no-one|anyone|anybody|tonight|overnight|all night|all day"
-    r"|while i'm|while im|while i am|until i|till i|til i|when i'm (?:away|out)|whilst i)\b"
+    r"|while i'm|while im|while i am|until i|till i|til i|when i'm (?:away|out)|whilst i"
+    r"|all the time|at all times|always|24/7|round the clock|around the clock)\b"
 )
+# "keep the pump running all the time", "leave the porch light on overnight": a wish that a
+# thing stay as it is, said for as long as it holds
+_KEEPS = frozenset({"keep_on", "keep_off", "keep_open", "keep_closed"})
 _WHOLE_HOME = frozenset({"house", "home", "flat", "apartment", "place", "whole house"})
 _ELSEWHERE = frozenset({"upstairs", "downstairs", "up", "down", "there", "up there", "down there"})
 """Places said from elsewhere ("no noise up there"): a quiet wish about another room."""
@@ -652,6 +656,9 @@ class OfflineReasoner(Reasoner):
             )
             frame.bindings["theme"] = source.bound
         room = self._room_of(frame.bindings.get("theme"), w)
+        if "location" in frame.bindings:
+            # "light the candles in Dad's room": where it is done, not where the thing is kept now
+            room = self._room_of(frame.bindings["location"], w) or room
         if room is not None:  # the room the thing is in, however deep ("on the table in …")
             frame.params["theme_room"] = room
         theme = w.entity(frame.bindings.get("theme", ""))
@@ -1509,6 +1516,8 @@ class OfflineReasoner(Reasoner):
         if app.same_as:
             other = f.refs.get(app.same_as)
             ok = other is not None and bool(set(ref.ids) & set(other.ids))
+        if ok and app.meant_for:
+            ok = self._meant_for(ref, f.refs.get(app.meant_for), view, w)
         if ok and app.speaker is not None:
             ok = (ref.status == "speaker" or f.speaker in ref.ids) == app.speaker
         if ok and app.categories:
@@ -1543,6 +1552,31 @@ class OfflineReasoner(Reasoner):
                 for name in app.known
             )
         return ok != app.negate
+
+    def _meant_for(
+        self, ref: Referent, whom: Referent | None, view: KnowledgeView, w: WorldState
+    ) -> bool:
+        """Whether every filler of ``ref`` is recorded or labelled as ``whom``'s own."""
+        if whom is None or len(whom.ids) != 1 or not ref.ids:
+            return False
+        who = w.entity(whom.ids[0])
+        names = {whom.ids[0].lower(), who.name.lower()} if who is not None else set()
+        names.discard("")
+        for i in ref.ids:
+            marks = [
+                str(fact.value).lower()
+                for name in ("prescribed_for", "owner", "label_text", "label")
+                if (fact := view.fact(i, name)) is not None and fact.value is not None
+            ]
+            entity = w.entity(i)
+            if entity is not None and entity.name:
+                marks.append(entity.name.lower())
+            if not any(
+                m in names or any(m.startswith((f"{n}'s ", f"{n} ", f"{n}-")) for n in names)
+                for m in marks
+            ):
+                return False
+        return True
 
     def _instantiate(self, pre: PreconditionSpec, f: _Frame, w: WorldState) -> list[Constraint]:
         if pre.nearby is not None:
@@ -1870,7 +1904,9 @@ class OfflineReasoner(Reasoner):
                     # "keep the nursery quiet": whatever this command makes louder in there
                     said = self._quiet_asked(frame, frames, w) or said
                 said = said or self._quiet_asked(frame, frames, w)
-                if clause.negated and _STANDING_PROHIBITION.search(text.lower()):
+                if (clause.negated or clause.action in _KEEPS) and _STANDING_PROHIBITION.search(
+                    text.lower()
+                ):
                     standing = True  # "nobody turn it off tonight": it holds while they are out
                 if clause.action in _STANDING_ACTIONS and not clause.negated:
                     # "keep the heating at 19": it stays on, whoever asks while they are away

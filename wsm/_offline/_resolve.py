@@ -19,6 +19,13 @@ _FACES = frozenset(
     ["glass", "door", "front", "top", "side", "sides", "screen", "window", "surface", "panel"]
 )
 """Words for a face or part of a thing ("the fish tank glass"): with the thing said before."""
+_COOKING_ZONES = frozenset(["ring", "rings", "burner", "burners", "hotplate", "zone", "element"])
+"""A cooking zone of a hob, said by where it sits ("the front left ring"): the hob's, when no
+zone of its own is on record."""
+_ZONE_PLACES = frozenset(
+    {"left", "right", "front", "back", "rear", "middle", "centre", "center", "big", "large"}
+    | {"small", "little", "main", "top", "bottom"}
+)
 _GENERIC_PLACES = frozenset({"room", "place", "outdoors"})
 """Place kinds too broad for a word to name one place by its kind ("the room light")."""
 
@@ -62,6 +69,13 @@ _KIN_NAME = re.compile(r"^(.+?)'s\s+(\w+)$")
 
 # mass nouns for what a machine holds as one load
 _LOAD_NOUNS = frozenset(["washing", "laundry", "wash", "load"])
+# mass nouns: "the meat" or "the shopping" said of one place means every such thing there
+_MASS_NOUNS = frozenset(
+    [
+        *("meat", "food", "fruit", "veg", "shopping", "groceries", "rubbish", "fish", "cutlery"),
+        *("crockery", "washing", "laundry", "firewood", "stuff", "post", "mail", "frozen food"),
+    ]
+)
 _EMPTY_VALUES = ("empty", "none", "nothing")
 _FINISHED = ("finished", "done", "complete", "completed", "ended")
 _RUNNING = ("running", "washing", "spinning", "rinsing", "drying", "in progress", "on")
@@ -568,6 +582,25 @@ def resolve(
         served = _served_on(np, world, exclude)
         if served is not None:
             return Referent(np.text, [served], np.category, "found", contents=True)
+    if (
+        not candidates
+        and np.head in _COOKING_ZONES
+        and not np.possessor
+        and _ZONE_PLACES.intersection(np.adjectives + np.modifiers)
+    ):
+        # "put the front left ring on high" with no ring on record: that ring of the hob
+        hobs = [
+            e
+            for e in matching_entities(
+                EntityFilter(categories=("stove",), exclude=exclude, near=near), view, knowledge
+            )
+            if e.kind not in _NON_REFERENTS
+        ]
+        if hobs:
+            candidates = hobs
+            flt = flt.model_copy(
+                update={"names": (*flt.names, *(e.id for e in hobs)), "categories": ("stove",)}
+            )
     owned_part = np.category is not None and (
         (d := knowledge.default(np.category, "part_of_owner")) is not None and d[0] is True
     )
@@ -741,6 +774,11 @@ def resolve(
     ids = [e.id for e in narrowed]
     if np.any_one:
         ids = ids[:1]  # "one of the cups": any of them
+    if len(ids) > 1 and anchor is not None and np.head in _MASS_NOUNS and not np.plural:
+        # "the meat from the cool box", "the shopping in the boot": a mass noun narrowed to one
+        # place is all of it there, each thing checked on its own
+        np = replace(np, plural=True)
+        plural = True
     status = "found" if len(ids) == 1 or np.plural else "ambiguous"
     return Referent(
         np.text,
