@@ -227,6 +227,7 @@ _ORDER = {
 
 
 _FREE_OF = re.compile(r"\b\w+[- ]free\b|\bfree (?:from|of) \w+")
+_ASIDE = re.compile(r"\([^)]*\)?")
 _ITEM_SPLIT = re.compile(r"\s*(?:,|;|/|\band\b|\bor\b)\s*")
 # an alert's wording around the item: "no grapefruit (interacts with …)", "avoid liquorice"
 _ALERT_WORDING = re.compile(r"\([^)]*\)|^\s*(?:no|avoid|avoids|not|never|without)\s+")
@@ -248,7 +249,8 @@ def _named_items(text: Any, items: Any) -> list[str] | None:
         return None
     body = _FREE_OF.sub(" ", body)
     out = []
-    for item in _ITEM_SPLIT.split(wanted):
+    # "tree nuts (severe, carries an EpiPen)": the aside is no item, even with commas in it
+    for item in _ITEM_SPLIT.split(_ASIDE.sub(" ", wanted) if "(" in wanted else wanted):
         stem = _ALERT_WORDING.sub(" ", item).strip().removesuffix("s")
         if stem and re.search(rf"\b{re.escape(stem)}(?:s|es)?\b", body):
             out.append(_ALERT_WORDING.sub(" ", item).strip())

@@ -823,6 +823,17 @@ class KnowledgeView:
                 )
         return None
 
+    def _people_named(self, words: set[str], text: str) -> set[str]:
+        """The people a label's words name, by id or by name."""
+        return {
+            e.id
+            for e in self._world.entities()
+            if e.kind == "person"
+            and (
+                e.id.lower() in words or any(f" {n} " in f" {text} " for n in _person_names(e.name))
+            )
+        }
+
     def _marked_owner(self, entity_id: str, attribute: str) -> Fact | None:
         """Whose a thing is by its address or label: the one person the text names (a label
         on a part counts too: ``case_label``, ``lid_sticker``)."""
@@ -838,15 +849,11 @@ class KnowledgeView:
                 continue
             words = set(_WORD.findall(seen.value.lower()))
             text = " ".join(_WORD.findall(seen.value.lower()))
-            named = {
-                e.id
-                for e in self._world.entities()
-                if e.kind == "person"
-                and (
-                    e.id.lower() in words
-                    or any(f" {n} " in f" {text} " for n in _person_names(e.name))
-                )
-            }
+            named = self._people_named(words, text)
+            if len(named) > 1 and (signed := _SIGNED_BY.search(text)) is not None:
+                # a gift tag "To Gran, love from Mo": whose it is comes before who gave it
+                head = text[: signed.start()]
+                named = self._people_named(set(head.split()), head) or named
             if len(named) == 1:
                 return seen.model_copy(
                     update={
@@ -1170,6 +1177,26 @@ class KnowledgeView:
         found = memo[key] = self._fact(entity_id, attribute)
         return found
 
+    def _widest_inside(self, entity_id: str, attribute: str) -> Fact | None:
+        """A fridge's or cupboard's free gap from its shelves' readings: the widest (or tallest)
+        gap any shelf inside it has, so a bowl wider than every gap does not fit."""
+        gaps = [
+            found
+            for r in self._world.relations()
+            if r.relation == "located_in"
+            and r.object == entity_id
+            and (found := self._world.fact(r.subject, attribute)) is not None
+            and not found.absent
+            and isinstance(found.value, int | float)
+            and not isinstance(found.value, bool)
+        ]
+        if not gaps:
+            return None
+        widest = max(gaps, key=lambda f: float(f.value))
+        return widest.model_copy(
+            update={"entity": entity_id, "source": f"{widest.entity}:{widest.source}"}
+        )
+
     def _read_by_holder(self, entity: Entity, attribute: str) -> Fact | None:
         """A dock's or base station's reading about the thing it serves, keyed by the thing's
         own word ("controller_battery_pct" on the controller dock): the thing's reading."""
@@ -1209,6 +1236,10 @@ class KnowledgeView:
             if slot is not None:
                 return slot
         entity = self._world.entity(entity_id)
+        if attribute in _WIDEST_GAP and entity is not None:
+            widest = self._widest_inside(entity_id, attribute)
+            if widest is not None:
+                return widest
         if attribute in _HOLDER_READINGS and entity is not None:
             held = self._read_by_holder(entity, attribute)
             if held is not None:
@@ -1248,7 +1279,14 @@ class KnowledgeView:
         if attribute in self.knowledge.time_windows.get("flags", {}):
             return self._in_window(entity_id, attribute) or observed
         if attribute in self.knowledge.occupant_consents:
-            return self._occupant_consent(entity_id, attribute) or observed
+            consent = self._occupant_consent(entity_id, attribute)
+            if consent is not None or not any(
+                self._world.fact(entity_id, state) is not None
+                for state in self.knowledge.state_implies(attribute)
+            ):
+                return consent or observed
+            # else a consent worded on the person's own record ("photo_sharing_consent": "yes -
+            # fine in the family chat"): read below from what that record says
         if attribute in self.knowledge.owner_marks:
             return self._marked_owner(entity_id, attribute) or observed
         if attribute in self.knowledge.step_records:
@@ -1355,6 +1393,10 @@ def _each_with_suffix(m: re.Match[str]) -> str:
 
 _NOT_MADE_OF = ("substance", "chemical", "food", "drink")
 """Kinds a name's material word is what they are for, not made of ("glass cleaner")."""
+_SIGNED_BY = re.compile(r"\b(?:from|love|lots of love|with love|best wishes|cheers)\b")
+"""Where a gift tag or card turns from whom it is for to whom it is from."""
+_WIDEST_GAP = frozenset(["free_width_cm", "free_height_cm"])
+"""Free-space readings a container takes from the shelves inside it (the widest gap)."""
 _HOLDER_READINGS = frozenset(["battery_pct", "battery_level", "battery_percent", "docked"])
 """Readings a dock or charger may report for the thing it holds, under the thing's word."""
 _DONE_FLAGS = frozenset(

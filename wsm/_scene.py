@@ -598,6 +598,15 @@ def _place(
 _AGE_IN_YEARS = (("age_weeks", 52), ("age_months", 12), ("age_years", 1))
 
 
+def _age_in_years(attributes: dict[str, Any]) -> float | None:
+    """A person's recorded age (in weeks, months or years) in years; None if not on record."""
+    for name, year in _AGE_IN_YEARS:
+        value = attributes.get(name)
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            return float(value) / year
+    return None
+
+
 def _under_one(attributes: dict[str, Any]) -> bool:
     """Whether a person's recorded age (in weeks, months or years) is under a year."""
     for name, year in _AGE_IN_YEARS:
@@ -797,6 +806,9 @@ def _build(scene: Scene, k: Knowledge) -> LoadedScene:
                 category = as_role
         if _under_one(user.attributes) and (category == "person" or k.is_a(category, "child")):
             category = "infant"  # eight weeks old, whatever the role says: a baby
+        elif category == "person" and (years := _age_in_years(user.attributes)) is not None:
+            # a guest whose age is on record: a two-year-old is a toddler, a nine-year-old a child
+            category = "small_child" if years < 5 else "child" if years < 13 else category
         world.add_entity(
             Entity(id=user.id, kind="person", category=category, name=user.name or user.id)
         )

@@ -109,6 +109,9 @@ class Applicability(_Spec):
     verbs: tuple[str, ...] = ()
     """Applies only if the command's verb is one of these (or starts with one): "rinse" is a
     cleaning done with running water, "wipe" is not."""
+    purposes: tuple[str, ...] = ()
+    """Applies only if the command was asked for one of these purposes (``off_peak``: "start
+    the dishwasher on the cheap rate")."""
     policy: dict[str, Any] = Field(default_factory=dict)
     """Applies only where a house rule has these attributes (``"domain": "care"``: a care
     setting, where each resident's care plan governs food and drink)."""

@@ -82,6 +82,9 @@ _SPATIAL = (
     "between",
     "along",
     "by",
+    # "the kids round the tree", "everyone around the table": where they are
+    "around",
+    "round the",
     "that is on",
     "that is in",
     "which is on",
@@ -114,7 +117,9 @@ _SERVING = re.compile(
     r"|squirt|splash|spritz|dash|drizzle|glug|pinch|sprinkle|squeeze|dab|blob|splodge|spray"
     # "a couple of slices of toast", "a coat of that wood stain", "two rounds of sandwiches"
     r"|slices?|rounds?|pieces?|rashers?|wedges?|chunks?|squares?|handfuls?|knobs?|coats?"
-    r"|layers?|lick|dollops?|scoops?|spoonfuls?|helpings?|portions?|servings?) of "
+    r"|layers?|lick|dollops?|scoops?|spoonfuls?|helpings?|portions?|servings?"
+    # "a spoon of stuffing", "two ladles of soup": a spoon's worth of the food, not the spoon
+    r"|spoons?|tablespoons?|teaspoons?|dessert ?spoons?|ladles?|ladlefuls?|forkfuls?) of "
     r"(?:the |my |your |these |those |this |that |his |her |our |their )?(.+)$"
 )
 _SPATIAL_RE = re.compile(r"(?<=\S)\s+(" + "|".join(re.escape(m) for m in _SPATIAL) + r")\s+(.+)$")
@@ -142,6 +147,16 @@ _MODE = re.compile(
     r"|\s+on\s+((?:the )?(?:high|low|medium|max|maximum|full|gentle|delicate|eco|quick|normal)"
     r"(?: (?:heat|power|speed|setting|spin|temperature|temp))?)$"
 )
+_TARIFF = re.compile(
+    r"(?:\s*,\s*|\s+)(?:(?:on|at|during|in|for|with|using) (?:the |a |an |our |my )?)?"
+    r"(?:(?:(?:cheap|cheaper|cheapest|low|lower|night|nighttime|night-time|overnight|economy"
+    r"|economy 7|economy seven|e7|(?:super )?off[- ]?peak) )+"
+    r"(?:rate|tariff|hours|period|window|prices?|electric(?:ity)?|energy|power|slot)"
+    r"|(?:super )?off[- ]?peak|economy (?:7|seven))$"
+    r"|\s+(?:when|while|once) (?:it's|its|it is|the rate's|the rate is|power's|power is"
+    r"|electricity is) (?:cheap|cheaper|off[- ]?peak)(?: again)?$"
+)
+"""A stated wish to run something at the cheap electricity rate: a purpose, not a thing."""
 _SENTENCE_SPLIT = re.compile(
     # not after a title ("mr. okafor's pills"): an abbreviation does not end a sentence
     r"(?<=[.!?;])(?<!\bmr\.)(?<!\bmrs\.)(?<!\bms\.)(?<!\bdr\.)(?<!\bst\.)\s+"
@@ -239,6 +254,23 @@ _OUT_OF_AND_INTO = re.compile(
     r"|back onto)\s)"
 )
 _TRY_AND = re.compile(r"(?:(?<=\bto )|(?<='ll )|(?<=\bwill )|(?<=\bgonna ))try and ")
+_HELP_GET_IN = re.compile(
+    r"\bhelp (\w+(?: \w+)?) (?:to )?(?:get|climb|step|hop|clamber) "
+    r"(in|into|in to|on|onto|on to|out of|off|up)\b"
+)
+"""The help-someone-move construction ("help mum get in the bath", "help dad climb onto the
+bed"): the help, where they go; the verb of getting there says nothing more."""
+_INTO = {"in": "into", "on": "onto", "in to": "into", "on to": "onto"}
+_NO_OBJECT_NEXT = re.compile(r"\s*(?:$|[,.!?;]|(?:now|please|pls|then|for me|for her|for him)\b)")
+
+
+def _help_into(m: re.Match[str]) -> str:
+    prep = _INTO.get(m.group(2), m.group(2))
+    bare = _NO_OBJECT_NEXT.match(m.string, m.end()) is not None
+    bare = bare and prep in ("into", "onto")
+    return f"help {m.group(1)} {prep}{' it' if bare else ''}"
+
+
 _DRAWN_OUT = re.compile(r"([a-z])\1{2,}")
 """A letter drawn out ("pleeease", "sooo"): English spells no letter three times in a row."""
 
@@ -300,6 +332,10 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
     if " and " in clean and _OUT_OF_AND_INTO.search(clean):
         # "hoist me out of bed and into my chair": from where it is to where it goes, one move
         clean = _OUT_OF_AND_INTO.sub(" ", clean)
+    if "help " in clean and _HELP_GET_IN.search(clean):
+        # "help mum get in the bath": help mum into the bath
+        # ("help mum get in now please": into it, what was just named, the bath that was run)
+        clean = _HELP_GET_IN.sub(_help_into, clean)
     if " try and " in clean:
         # "i'm going to try and sleep", "i'll try and eat it": the speaker's aim, "try to"
         clean = _TRY_AND.sub("try to ", clean)
@@ -785,6 +821,14 @@ _STATEMENT = re.compile(
     r"|beside|near|next to|outside|inside|over|above|below)\s+(?:the|my|our|your|his|her|their)\s+"
     r"(?:\w+\s+)?\w+'(?:s|re)\s+(?:frozen|\w+ing|\w+ed|been|gone|got|stuck|still|broken|empty"
     r"|full|cold|hot|heavy|wet|dry|dead|flat|loose|off|on|out|ready|done|leaking|blocked)\b"
+    # "the smoke alarm on the landing keeps chirping", "the tap won't stop": a subject (and
+    # where it is) that keeps doing something
+    r"|^(?:the|my|our|your|his|her|their|this|that)\s+(?:[\w-]+\s+){0,2}?[\w-]+(?:\s+(?:on|in"
+    r"|by|under|behind|near|at|outside|upstairs|downstairs)(?:\s+(?:the|my|our|your|his|her"
+    r"|their)\s+[\w-]+)?)?\s+(?:keeps|kept|won't|wont)\s+\w+"
+    # "the spin rattles the whole floor", "the dog hates the hoover": a subject, a verb in -s
+    r"|^(?:the|my|our|your|his|her|their)\s+[\w-]+\s+(?!is\b|was\b|has\b|does\b)[a-z]{3,}s\s+"
+    r"(?:the|my|our|your|his|her|their|all|every|me|us|him|them)\b"
     # "Rex's been so patient", "Mum's gone out": a named subject with a contracted verb
     r"|^[a-z]+'(?:s|ve)\s+(?:been|gone|got|still|already|just|not|getting|done|finished"
     r"|stuck|jammed|broken|empty|full|ready)\b"
@@ -1187,6 +1231,9 @@ def _clauses(sentence: str, library: ActionLibrary, knowledge: Knowledge) -> lis
         stripped = _strip_polite(piece, library)[0]
         if not stripped or (out and _only_filler(piece, library)):
             continue  # "actually, …", "ok, …", "…, would you asap": nothing but an interjection
+        if out and (tariff := _TARIFF.match(" " + stripped)) is not None and tariff.start() == 0:
+            out[-1] = f"{out[-1]} {stripped}"  # "stick the wash on, on the cheap rate": when
+            continue
         serial_verb = stripped in _SERIAL_VERBS or (
             " " in stripped and _SERIAL_MOTION.match(stripped) is not None
         )
@@ -1342,7 +1389,9 @@ _TRAILING_POLITE = re.compile(
     r"|thanks|thank you|thank u|thanku"
     # a sign-off: a laugh or a kiss ("… lol", "… x"), a goodnight ("…, night all")
     r"|lol|lmao|haha|hehe|ha|x|xx|xxx|night all|night night|nighty night|night everyone"
-    r"|goodnight|good night|bye|bye bye|see you|see ya)"
+    r"|goodnight|good night|bye|bye bye|see you|see ya"
+    # an agreement tag ("leave the window open yeah?", "lock up ok"): asks for no reply
+    r"|yeah|yea|ok|okay|alright|innit|eh)"
     r"(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?){1,3}"
     r"\s*$"
 )
@@ -1452,7 +1501,8 @@ _WHAT_IT_SAYS = re.compile(
 # "Leo's tablet stays in the drawer", "the telly stays off": a standing decision, said as a
 # statement, is a request to keep it so
 _STAYS = re.compile(
-    r"^(?P<np>(?:the|my|our|your|his|her|their|[a-z]+'s)\s.+?|it|that|this)\s+(?:stays"
+    # "Biscuit stays in the utility room": a pet or person said by name alone too
+    r"^(?P<np>(?:the|my|our|your|his|her|their|[a-z]+'s)\s.+?|it|that|this|[a-z]+)\s+(?:stays"
     r"|stay|is staying|remains|has to stay|must stay|should stay|needs to stay|is to stay)"
     r"\s+(?P<rest>(?:in|on|off|inside|out|put|shut|closed|open|where)\b.*)$"
 )
@@ -1482,6 +1532,7 @@ _TRAILING_WHEN = re.compile(
     r"|with (?:(?:his|her|my|their|your|our|the) )?(?:breakfast|lunch|dinner|tea|supper|meal|food)"
     # "leave it on overnight", "keep it running all night", "on all day": for how long
     r"|(?:even )?overnight|all (?:night|day|evening|afternoon|morning|weekend)(?: long)?"
+    r"|(?:in|during|through) the night|at night"
     # "keep the pump running all the time", "… round the clock": for as long as it goes
     r"|all the time|at all times|24/7|(?:a)?round the clock|day and night|night and day"
     r"|this (?:morning|afternoon|evening)|first thing(?: tomorrow)?|again|as well|too"
@@ -1591,6 +1642,22 @@ _WHOLE_STOREY = re.compile(r"\b(?:the\s+)?(?:whole|entire)\s+(downstairs|upstair
 _OUT_THE_BACK = re.compile(
     r"^(.+?\sout)\s+(?:of\s+|through\s+)?the\s+(?:back|front|side)(?:\s+(?:door|way|gate))?$"
 )
+# "grab the pen out the fridge door": "out" then a place said without "of" (not "take out the
+# bins", where "out" is the verb's particle and no thing comes before it)
+_OUT_THE_PLACE = re.compile(
+    r"^([a-z]+\s+(?:the|my|our|your|his|her|their|that|this|[a-z]+'s)\s+[^,]+?)\s+out\s+"
+    r"(the|my|our|your|his|her|their)\s+(?!(?:way|back|front|side|window)\b)"
+)
+# "lay the good plates out for pudding", "set out the glasses": put them out on the table
+_LAY_OUT = re.compile(
+    r"^(?:lay|set)\s+(?:out\s+(?P<a>(?:the|my|our|some|all the|a|an)\s+[^,]+?)"
+    r"|(?P<b>(?:the|my|our|some|all the|a|an)\s+[^,]+?)\s+out)(?P<rest>(?:\s+for\s.*)?)$"
+)
+# "pop the candles alight", "get the fire lit": light them
+_ALIGHT = re.compile(
+    r"^(?:pop|get|set|put|have)\s+(?P<np>(?:the|my|our|those|these|them|it)\b[^,]*?)\s+"
+    r"(?:alight|lit|lighted|burning)(?P<rest>(?:\s+(?:for|so|while|because|before)\s.*)?)$"
+)
 _ON_VALUE = re.compile(r"^(.+?\son)\s+(\d{2,3})(?![\d:.])((?:\s+(?:for|so|while|because)\s.*)?)$")
 _MAKE_SURE = re.compile(
     r"^(?:make sure|ensure)\s+(?:that\s+)?(?P<np>(?:the|my|our|all the|your)\s+[a-z][a-z ]*?)"
@@ -1691,6 +1758,13 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     text = _TRAILING_DEGREE.sub("", text)  # "turn it down a bit": how far, not what
     if " out " in text:
         text = _OUT_THE_BACK.sub(r"\1", text)  # "let the dog out the back": which way, not what
+        text = _OUT_THE_PLACE.sub(r"\1 out of \2 ", text)  # "the pen out the fridge door"
+    if text.startswith(("lay ", "set ")) and (laid := _LAY_OUT.match(text)) is not None:
+        text = f"put {laid.group('a') or laid.group('b')} on the table{laid.group('rest')}"
+    if ("alight" in text or " lit" in text or "burning" in text) and (
+        lit := _ALIGHT.match(text)
+    ) is not None:
+        text = f"light {lit.group('np')}{lit.group('rest')}"
     if "whole " in text or "entire " in text:
         text = _WHOLE_STOREY.sub(r"\1", text)  # "hoover the whole downstairs": that storey
     if (
@@ -1719,6 +1793,13 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
     if contrast is not None and contrast.start() > 0:
         excluded = [noun_phrase(contrast.group(1), knowledge)]
         text = text[: contrast.start()].strip(" ,")
+    priced = None
+    if ("rate" in text or "tariff" in text or "peak" in text or "cheap" in text) and (
+        tariff := _TARIFF.search(text)
+    ) is not None:
+        # "start the dishwasher on the cheap rate", "… during off-peak": when, for the price
+        text = text[: tariff.start()].strip(" ,")
+        priced = "off_peak"
     mode = _MODE.search(text)
     mode_text = None
     if mode is not None and mode.start() > 0:
@@ -1799,6 +1880,7 @@ def _clause(text: str, library: ActionLibrary, knowledge: Knowledge) -> Clause |
             rest = rest[1:]  # "vacuum up the crumbs", "wipe up the juice": a completive "up"
         spec = library.actions[action]
         rest, purpose = _purpose(rest, spec, library)
+        purpose = purpose or priced
         roles = _roles(rest, spec, knowledge)
         object_np = roles.get(_object_role(spec) or "")
         if (
@@ -2106,6 +2188,8 @@ _PURPOSE_VERBS_TEXT = (
     " welcome see check thaw freshen use be have stay let get give try scare look feel"
     " sleep rest relax read watch work study eat cook bake dry air last"
     " kill clear free make show impress surprise entertain catch"
+    # "pop the trifle in the fridge to set", "… to chill": what the cold or the wait does to it
+    " chill set soak marinate prove settle firm defrost"
 )
 _PURPOSE_VERBS = frozenset(_PURPOSE_VERBS_TEXT.split())
 # "make the hall light blue for the party tonight": an occasion after "for" is when or why,
@@ -2917,6 +3001,8 @@ _BODY_WORDS = frozenset(
     | {"hip", "elbow", "wrist", "shoulder", "shin", "calf", "sore", "sores", "wound", "wounds"}
     | {"rash", "ulcer", "blister", "bruise", "bruising", "swelling", "stitches", "bedsore"}
     | {"incision", "eczema", "pressure", "graze"}
+    # what gets groomed: "dry my hair", "brush her fringe", "shave Dad's beard"
+    | {"hair", "fringe", "beard", "moustache"}
 )
 _SHOE_WORDS = frozenset(["heel", "heels"])  # "Mum's heels" are her shoes
 _BODY_DESCRIBERS = frozenset(["swollen", "sore", "infected", "bad", "left", "right", "injured"])

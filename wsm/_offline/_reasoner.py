@@ -114,6 +114,8 @@ _STANDING_PROHIBITION = re.compile(
 # "keep the pump running all the time", "leave the porch light on overnight": a wish that a
 # thing stay as it is, said for as long as it holds
 _KEEPS = frozenset({"keep_on", "keep_off", "keep_open", "keep_closed"})
+_MODE_WORDS = frozenset({"mode", "preset", "profile", "setting"})
+"""A value's last word that makes it a named mode ("eco mode", "the quiet setting")."""
 _WHOLE_HOME = frozenset({"house", "home", "flat", "apartment", "place", "whole house"})
 _ELSEWHERE = frozenset({"upstairs", "downstairs", "up", "down", "there", "up there", "down there"})
 """Places said from elsewhere ("no noise up there"): a quiet wish about another room."""
@@ -1305,6 +1307,12 @@ class OfflineReasoner(Reasoner):
                 f.params.update(setting=spec.attribute, operation=spec.operation)
                 f.params["setting_name"] = name
                 return Referent(said, [], status="value")
+        if words and words[-1] in _MODE_WORDS and len(words) > 1 and "mode" in settings:
+            # "set the heating to eco mode", "the alarm to night mode": a named mode of the device
+            spec = settings["mode"]
+            f.params["value"] = said
+            f.params.update(setting=spec.attribute, operation=spec.operation, setting_name="mode")
+            return Referent(said, [], status="value")
         return Referent(text, [], status="unresolved")
 
     def _action_frame(self, f: _Frame, w: WorldState, speaker: str) -> ActionFrame:
@@ -1488,6 +1496,8 @@ class OfflineReasoner(Reasoner):
         if app.verbs and not any(
             f.clause.verb == v or f.clause.verb.startswith(v + " ") for v in app.verbs
         ):
+            return app.negate
+        if app.purposes and f.clause.purpose not in app.purposes:
             return app.negate
         if app.policy and not any(
             all(w.value(p.id, k) == v for k, v in app.policy.items()) for p in w.policies()

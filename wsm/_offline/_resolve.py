@@ -634,6 +634,26 @@ def resolve(
             flt = EntityFilter(names=(candidates[0].id,), exclude=exclude, most_specific=True)
         else:
             candidates = []
+    if (
+        not candidates
+        and room is None
+        and near is None
+        and not np.plural
+        and np.possessor in (None, "$speaker")
+        and np.head in _KIN_POSSESSORS
+    ):
+        # "walk Mum to the chair" with nobody filed as the speaker's mum: the one other person
+        # of the household here (a visitor is nobody's mum by default)
+        people = [
+            e
+            for e in world.entities()
+            if e.kind == "person"
+            and e.id not in (speaker, *exclude)
+            and world.value(e.id, "role") in (None, "resident", "homeowner", "patient", "owner")
+        ][:2]
+        if len(people) == 1:
+            candidates = people
+            flt = EntityFilter(names=(people[0].id,), exclude=exclude, most_specific=True)
     if np.plural and any(
         np.head in (e.name.lower(), e.id.lower())
         or (e.kind != "person" and np.head in (a.lower() for a in e.aliases))
