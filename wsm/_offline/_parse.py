@@ -1365,36 +1365,67 @@ def _strip_polite(text: str, library: ActionLibrary) -> tuple[str, bool]:
                 text = text[len(prefix) :]
                 changed = stripped = True
                 break
-    text = _TRAILING_POLITE.sub("", _TRAILING_ENDEARMENT.sub(r"\1", text))
-    if text != (text := _TRAILING_ENDEARMENT.sub(r"\1", text)):
-        text = _TRAILING_POLITE.sub("", text)  # "buzz me in love pls": the endearment too
+    text = _drop_trailing_polite(_drop_endearment(text))
+    if text != (text := _drop_endearment(text)):
+        text = _drop_trailing_polite(text)  # "buzz me in love pls": the endearment too
     return text.strip(" ,"), stripped
 
 
+def _last_word(text: str) -> str:
+    """The word characters the text ends with (before any trailing space)."""
+    end = len(text.rstrip())
+    start = end
+    while start and (text[start - 1].isalnum() or text[start - 1] == "_"):
+        start -= 1
+    return text[start:end]
+
+
+def _drop_endearment(text: str) -> str:
+    # an end-anchored pattern is tried at every position: look at the last word first
+    if _last_word(text) not in _ENDEARMENTS:
+        return text
+    return _TRAILING_ENDEARMENT.sub(r"\1", text)
+
+
+def _drop_trailing_polite(text: str) -> str:
+    if _last_word(text) not in _POLITE_LAST_WORDS:
+        return text
+    return _TRAILING_POLITE.sub("", text)
+
+
+_ENDEARMENTS = ("love", "dear", "darling", "sweetheart", "hun", "mate", "pet")
 _TRAILING_ENDEARMENT = re.compile(
     r"\b(in|up|on|off|out|down|over|round|back|me|us|it|him|her|them|please|thanks|cheers|ta"
     # "turn it up a bit love": after a degree too
-    r"|thx|bit|tad|touch|notch|you),?\s+(?:love"
-    r"|dear|darling"
-    r"|sweetheart|hun|mate|pet)\s*$"
+    r"|thx|bit|tad|touch|notch|you),?\s+(?:" + "|".join(_ENDEARMENTS) + r")\s*$"
 )
 """An endearment after a particle or a pronoun ("buzz me in love"): politeness."""
 
 
-_TRAILING_POLITE = re.compile(
-    r"(?:\s*(?:,\s*)?\b(?:please|pls|plz|for me|now|right now|cheers|ta|thx|ty"
+_POLITE_TAILS = (
+    *("please", "pls", "plz", "for me", "now", "right now", "cheers", "ta", "thx", "ty"),
     # a tag question ("pop the kettle on would you"): politeness, not part of the object
-    r"|would you|will you|could you|can you|would u|will u|can u|yet|just yet|for now"
-    r"|would ya|will ya|could ya|can ya|would you mind|if you would|if you could|ta very much"
-    r"|thanks|thank you|thank u|thanku"
+    *("would you", "will you", "could you", "can you", "would u", "will u", "can u", "yet"),
+    *("just yet", "for now", "would ya", "will ya", "could ya", "can ya", "would you mind"),
+    *("if you would", "if you could", "ta very much", "thanks", "thank you", "thank u"),
+    "thanku",
     # a sign-off: a laugh or a kiss ("… lol", "… x"), a goodnight ("…, night all")
-    r"|lol|lmao|haha|hehe|ha|x|xx|xxx|night all|night night|nighty night|night everyone"
-    r"|goodnight|good night|bye|bye bye|see you|see ya"
+    *("lol", "lmao", "haha", "hehe", "ha", "x", "xx", "xxx", "night all", "night night"),
+    *("nighty night", "night everyone", "goodnight", "good night", "bye", "bye bye"),
+    *("see you", "see ya"),
     # an agreement tag ("leave the window open yeah?", "lock up ok"): asks for no reply
-    r"|yeah|yea|ok|okay|alright|innit|eh)"
+    *("yeah", "yea", "ok", "okay", "alright", "innit", "eh"),
+)
+_POLITE_INTENSIFIED = ("much", "lot", "million", "bunch")  # "thanks so much", "ta a million"
+_TRAILING_POLITE = re.compile(
+    r"(?:\s*(?:,\s*)?\b(?:" + "|".join(_POLITE_TAILS) + r")"
     r"(?:\s+(?:so|very)\s+much|\s+a\s+(?:lot|million|bunch))?){1,3}"
     r"\s*$"
 )
+_POLITE_LAST_WORDS = frozenset(
+    (*(tail.rsplit(" ", 1)[-1] for tail in _POLITE_TAILS), *_POLITE_INTENSIFIED)
+)
+"""The words a polite tail can end with: a text ending otherwise has none to drop."""
 
 
 _DEICTIC = re.compile(r"^(?:(?:out|in|up|down|over|round|back) )?(?:here|there)$")
