@@ -2424,6 +2424,12 @@ def _the_one_device(ref: Referent, w: WorldState) -> Referent:
     with operations): a role that only a device can fill means the one candidate that is
     connected, if just one is."""
     left = [i for i in ref.ids if _operable(i, w)]
+    return _narrowed_to(ref, left)
+
+
+def _narrowed_to(ref: Referent, left: list[str]) -> Referent:
+    """``ref`` found as the one candidate left, if just one is and others were dropped (its
+    filter then excludes the others); else ``ref`` unchanged."""
     if len(left) == 1 and len(left) < len(ref.ids):
         flt = ref.filter
         if flt is not None:
@@ -2449,13 +2455,7 @@ def _the_one_living(
             kind = knowledge.canonical(e.category) or e.category
         if kind is not None and any(knowledge.is_a(kind, c) for c in categories if c in _ANIMATE):
             left.append(i)
-    if len(left) == 1 and len(left) < len(ref.ids):
-        flt = ref.filter
-        if flt is not None:
-            dropped = tuple(i for i in ref.ids if i not in left)
-            flt = flt.model_copy(update={"exclude": (*flt.exclude, *dropped)})
-        return replace(ref, ids=left, status="found", filter=flt)
-    return ref
+    return _narrowed_to(ref, left)
 
 
 def _operable(entity_id: str, w: WorldState) -> bool:
