@@ -30,6 +30,7 @@ from ._config import LLMConfig
 __all__ = ["ModelCall", "ModelCallError", "UnusableReply", "acomplete", "complete"]
 
 T = TypeVar("T")
+T_co = TypeVar("T_co", covariant=True)
 Message = dict[str, Any]
 
 _RETRY_STATUS = {408, 409, 429}
@@ -205,7 +206,7 @@ class _Attempts:
 
 
 @dataclass(frozen=True, slots=True)
-class Exchange(Generic[T]):
+class Exchange(Generic[T_co]):
     """One stage's request to the model: what to send, the JSON Schema the reply must follow, how
     to read it, and what to say back when a reply is refused."""
 
@@ -213,7 +214,7 @@ class Exchange(Generic[T]):
     messages: Sequence[Message]
     schema_name: str
     schema: dict[str, Any]
-    parse: Callable[[str], T]
+    parse: Callable[[str], T_co]
     retry_prompt: Callable[[str], str]
 
 
@@ -223,15 +224,10 @@ def complete(
     cache: ReplyCache | None = None,
 ) -> tuple[T, ModelCall]:
     """Call the model until ``parse`` accepts a reply; raises :class:`ModelCallError`."""
-    state = _Attempts(config, exchange.stage, exchange.messages, exchange.retry_prompt)
-    key = cache_key(config.model, exchange.messages, exchange.schema_name)
-    hit = _from_cache(cache, key, exchange.parse, state)
+    state, key, hit = _begin(config, exchange, cache)
     if hit is not None:
         return hit, state.call
-    _allowed(config, state)
-    litellm = _litellm()
-    options = _request_options(config, exchange.schema_name, exchange.schema)
-    state.started = time.perf_counter()  # latency is the model's, not the first import's
+    litellm, options = _connect(config, exchange, state)
     try:
         for attempt in Retrying(**state.retrying_kwargs()):
             with attempt:
@@ -245,9 +241,7 @@ def complete(
                     raise
     except Exception as exc:
         raise state.gave_up(exc) from exc
-    state.done()
-    if cache is not None:
-        cache.put(key, content)
+    _finish(state, cache, key, content)
     return value, state.call
 
 
@@ -257,15 +251,10 @@ async def acomplete(
     cache: ReplyCache | None = None,
 ) -> tuple[T, ModelCall]:
     """:func:`complete` over ``litellm.acompletion`` (waits with ``asyncio.sleep``)."""
-    state = _Attempts(config, exchange.stage, exchange.messages, exchange.retry_prompt)
-    key = cache_key(config.model, exchange.messages, exchange.schema_name)
-    hit = _from_cache(cache, key, exchange.parse, state)
+    state, key, hit = _begin(config, exchange, cache)
     if hit is not None:
         return hit, state.call
-    _allowed(config, state)
-    litellm = _litellm()
-    options = _request_options(config, exchange.schema_name, exchange.schema)
-    state.started = time.perf_counter()  # latency is the model's, not the first import's
+    litellm, options = _connect(config, exchange, state)
     try:
         async for attempt in AsyncRetrying(**state.retrying_kwargs()):
             with attempt:
@@ -279,10 +268,34 @@ async def acomplete(
                     raise
     except Exception as exc:
         raise state.gave_up(exc) from exc
+    _finish(state, cache, key, content)
+    return value, state.call
+
+
+def _begin(
+    config: LLMConfig, exchange: Exchange[T], cache: ReplyCache | None
+) -> tuple[_Attempts, str, T | None]:
+    """The record of this call, its cache key, and a cached reply ``parse`` accepts, if any."""
+    state = _Attempts(config, exchange.stage, exchange.messages, exchange.retry_prompt)
+    key = cache_key(config.model, exchange.messages, exchange.schema_name)
+    return state, key, _from_cache(cache, key, exchange.parse, state)
+
+
+def _connect(
+    config: LLMConfig, exchange: Exchange[T], state: _Attempts
+) -> tuple[ModuleType, dict[str, Any]]:
+    """litellm and the request options, once the config allows a call at all."""
+    _allowed(config, state)
+    litellm = _litellm()
+    options = _request_options(config, exchange.schema_name, exchange.schema)
+    state.started = time.perf_counter()  # latency is the model's, not the first import's
+    return litellm, options
+
+
+def _finish(state: _Attempts, cache: ReplyCache | None, key: str, content: str) -> None:
     state.done()
     if cache is not None:
         cache.put(key, content)
-    return value, state.call
 
 
 def _from_cache(
