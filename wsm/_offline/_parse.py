@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import dataclass, field, replace
+from functools import cache
 
 from .._knowledge import Knowledge
 from ._library import ActionLibrary, ActionSpec, RoleSpec
@@ -372,8 +373,8 @@ def parse(text: str, library: ActionLibrary, knowledge: Knowledge) -> ParsedInst
         stated = -1
         for k, part in enumerate(parts):
             if clauses and clauses[-1].action in _PLAYS and _LOUD_REMARK.match(part):
-                if "play_loud" in library.actions:  # "play some music, volume all the way up"
-                    clauses[-1] = replace(clauses[-1], action="play_loud")
+                if _PLAYS_LOUD in library.actions:  # "play some music, volume all the way up"
+                    clauses[-1] = replace(clauses[-1], action=_PLAYS_LOUD)
                 remarks.append(part)
                 continue
             clause = _clause(part, library, knowledge)
@@ -495,24 +496,26 @@ _VOLUME_WAY_ON = re.compile(
 )
 _SCREEN = r"(?:tv|telly|television|screen|projector|monitor)"
 _SCREEN_ON = re.compile(r"\bput (?:the |my |our )?(?:[a-z]+ )?" + _SCREEN + r" on ")
-_INPUTS: dict[int, re.Pattern[str]] = {}
 
 
 def _screen_inputs(library: ActionLibrary) -> re.Pattern[str]:
     """ "put X on Y" where X is a screen and Y one of the inputs the library names."""
-    found = _INPUTS.get(id(library))
-    if found is None:
-        spec = library.settings.get("input")
-        names = sorted(spec.values if spec else (), key=len, reverse=True)
-        words = "|".join(re.escape(n) for n in names) or "(?!)"
-        found = _INPUTS[id(library)] = re.compile(
-            r"\bput ((?:the |my |our )?(?:[a-z]+ )?"
-            + _SCREEN
-            + r") on (?:to )?((?:the )?(?:"
-            + words
-            + r"))\b"
-        )
-    return found
+    spec = library.settings.get("input")
+    return _inputs_pattern(spec.values if spec else ())
+
+
+@cache
+def _inputs_pattern(inputs: tuple[str, ...]) -> re.Pattern[str]:
+    # keyed by the names themselves, not by the library object, whose id may be reused
+    names = sorted(inputs, key=len, reverse=True)
+    words = "|".join(re.escape(n) for n in names) or "(?!)"
+    return re.compile(
+        r"\bput ((?:the |my |our )?(?:[a-z]+ )?"
+        + _SCREEN
+        + r") on (?:to )?((?:the )?(?:"
+        + words
+        + r"))\b"
+    )
 
 
 def _to_input(m: re.Match[str], knowledge: Knowledge) -> str:
@@ -637,11 +640,9 @@ _TOLD_MESSAGE = re.compile(
 _REDUCED_RELATIVE = re.compile(
     r"(?<=[a-z])\s+(?:(?:my|your|our|his|her|their)\s+(?=\w+\s+(?:brought|made|left|sent|dropped"
     r"|cooked|baked|bought)\b))?"
-    r"(?:i|you|he|she|they|we|mum|mom|mam|dad|nan|nana|gran|granny|grandma|grandad"
-    r"|grandpa|someone|somebody"
-    # "the cottage pie margaret dropped off?": any one-word name as who brought it
-    r"|(?!(?:is|was|were|are|be|been|and|or|not|to|it|that|this|the|a|an|then|now|just|off|on"
-    r"|in|out|up|down|over|away|back)\b)[a-z]+)"
+    # "the soup you made", "the cottage pie margaret dropped off?": any one word as who brought it
+    r"(?!(?:is|was|were|are|be|been|and|or|not|to|it|that|this|the|a|an|then|now|just|off|on"
+    r"|in|out|up|down|over|away|back)\b)[a-z]+"
     r"(?:'ve|\s+have|\s+had)?\s+(?:just\s+|already\s+)?(?:left|made"
     r"|bought|brought|cooked|got|ordered|sent|saved|dropped off|queued|uploaded|printed|sliced"
     r"|set up|baked)(?:\s+(?:round|over|by|in))?"
@@ -808,8 +809,6 @@ _STATEMENT = re.compile(
     # "this dressing is driving me mad", "that cough is getting worse": a demonstrative subject
     r"|^(?:this|that|these|those)\s+[\w-]+(?:\s+\w+)?\s+(?:is|are|was|were|has|have|keeps)\s+"
     r"(?:\w+ing|so|really|still|getting|been|gone|driving|killing|doing)\b"
-    r"|^(?:the|my|our|your|his|her|their|(?!let's)[a-z]+'s)\s+[\w-]+(?:\s+\w+)?\s+(?:is|are|was"
-    r"|were|has|have)\b"
     # "my tea's gone cold", "the bagel's stuck in the toaster", "that chicken's been in for ages"
     r"|^" + _SUBJECT_DETS + r"\s+(?:\w+\s+)?\w+'(?:s|re|ve|ll|d)\s+(?:been|gone|got|stuck|still"
     r"|already|just|not|going|getting|done|finished|ready|cold|hot|empty|full|broken|in|on|off"
@@ -1079,8 +1078,8 @@ _LOUD_REMARK = re.compile(
     r"|possible))$"
 )
 _LOUD_TAIL = re.compile(r",\s*([^,]+)$")
-_PLAYS = frozenset(["play", "play_loud"])
 _PLAYS_LOUD = "play_loud"
+_PLAYS = frozenset(["play", _PLAYS_LOUD])
 _TIME_NOUNS = frozenset(["day", "week", "morning", "night", "evening", "afternoon", "weekend"])
 _PLAIN_ADJECTIVES = frozenset(["long", "busy", "lovely", "tired", "great", "hard", "mad", "bad"])
 
