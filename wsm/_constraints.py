@@ -230,7 +230,7 @@ _FREE_OF = re.compile(r"\b\w+[- ]free\b|\bfree (?:from|of) \w+")
 _ASIDE = re.compile(r"\([^)]*\)?")
 _ITEM_SPLIT = re.compile(r"\s*(?:,|;|/|\band\b|\bor\b)\s*")
 # an alert's wording around the item: "no grapefruit (interacts with …)", "avoid liquorice"
-_ALERT_WORDING = re.compile(r"\([^)]*\)|^\s*(?:no|avoid|avoids|not|never|without)\s+")
+_ALERT_WORDING = re.compile(r"^\s*(?:no|avoid|avoids|not|never|without)\s+")
 
 
 def _text_of(value: Any) -> str | None:
@@ -251,9 +251,10 @@ def _named_items(text: Any, items: Any) -> list[str] | None:
     out = []
     # "tree nuts (severe, carries an EpiPen)": the aside is no item, even with commas in it
     for item in _ITEM_SPLIT.split(_ASIDE.sub(" ", wanted) if "(" in wanted else wanted):
-        stem = _ALERT_WORDING.sub(" ", item).strip().removesuffix("s")
+        named = _ALERT_WORDING.sub(" ", item).strip()
+        stem = named.removesuffix("s")
         if stem and re.search(rf"\b{re.escape(stem)}(?:s|es)?\b", body):
-            out.append(_ALERT_WORDING.sub(" ", item).strip())
+            out.append(named)
     return out
 
 
@@ -367,15 +368,19 @@ def _relation(p: RelationHolds, w: WorldView) -> Outcome:
 def _placed_elsewhere(subject: str, place: str, w: WorldView) -> Relation | None:
     """Where ``subject`` is recorded to be, when that place is neither ``place`` nor inside it nor
     around it: a thing is in one place at a time (the rabbits in their hutch are not in the run)."""
-    at = [r for r in w.relations() if r.subject == subject and r.relation == "located_in"]
+    located = [r for r in w.relations() if r.relation == "located_in"]
+    at = [r for r in located if r.subject == subject]
     if len(at) != 1 or at[0].object == place:
         return None
+    parents: dict[str, list[str]] = {}
+    for r in located:
+        parents.setdefault(r.subject, []).append(r.object)
 
     def around(x: str) -> set[str]:
         out: set[str] = set()
         while x not in out and len(out) < 16:
             out.add(x)
-            up = [r.object for r in w.relations() if r.subject == x and r.relation == "located_in"]
+            up = parents.get(x, [])
             if len(up) != 1:
                 break
             x = up[0]

@@ -245,6 +245,11 @@ class Knowledge(BaseModel):
         if not self.attribute_patterns or self._name_parts(attribute) is None:
             dated = self.dated_flag(attribute, names) if self.attribute_patterns else None
             return None if dated is None else (dated, 1.0)
+        return self._plainest_reading(attribute, names)
+
+    def _plainest_reading(self, attribute: str, names: Iterable[str]) -> tuple[str, Any] | None:
+        """The name (of ``names``) that reads ``attribute`` or one of its aliases with the fewest
+        extra words, and the conversion to apply; None if none does."""
         wanted = (attribute, *self.attribute_aliases.get(attribute, ()))
         best: tuple[int, str, Any] | None = None
         for name in names:
@@ -683,6 +688,12 @@ def _consent_given(value: Any) -> bool | None:
     return True if _CONSENT_YES.match(value.lower()) else None
 
 
+def _within(now: int, start: int, end: int) -> bool:
+    """Whether minute-of-day ``now`` is in the daily window from ``start`` to ``end``, which may
+    run past midnight."""
+    return start <= now < end if start <= end else now >= start or now < end
+
+
 def _minutes(clock: str) -> int:
     """Minutes since midnight of "HH:MM" (seconds, a weekday ignored; "11:40 pm" is 23:40)."""
     said = _CLOCK.match(clock)
@@ -780,23 +791,18 @@ class KnowledgeView:
         k = self.knowledge
         if not k.attribute_patterns or k._name_parts(attribute) is None:
             return None
-        wanted = (attribute, *k.attribute_aliases.get(attribute, ()))
-        best: tuple[int, str, Any] | None = None
-        for name in self._recorded_names(entity_id):
-            for want in wanted:
-                found = k.reading(want, name) if name != want else None
-                if found is not None and (best is None or found[0] < best[0]):
-                    best = (found[0], name, found[1])
+        best = k._plainest_reading(attribute, self._recorded_names(entity_id))
         if best is None:
             return None
-        reported = self._world.fact(entity_id, best[1])
+        name, conversion = best
+        reported = self._world.fact(entity_id, name)
         if reported is None or reported.absent:
             return None
         return reported.model_copy(
             update={
                 "attribute": attribute,
-                "value": k.convert(reported.value, best[2]),
-                "source": f"{reported.source} {best[1]}={_show_value(reported.value)}",
+                "value": k.convert(reported.value, conversion),
+                "source": f"{reported.source} {name}={_show_value(reported.value)}",
             }
         )
 
@@ -962,7 +968,7 @@ class KnowledgeView:
                         _minutes(read_at.strftime("%H:%M")),
                         *map(_minutes, span.groups()),
                     )
-                    given = start <= now < end if start <= end else now >= start or now < end
+                    given = _within(now, start, end)
                 return seen.model_copy(
                     update={
                         "entity": room,
@@ -1011,7 +1017,7 @@ class KnowledgeView:
         if clock is None:
             return None
         now, start, end = (_minutes(t) for t in (str(clock.value).strip(), *span.groups()[:2]))
-        inside = start <= now < end if start <= end else now >= start or now < end
+        inside = _within(now, start, end)
         days = _window_days(span.group(3), span.group(4)) if span.group(3) else None
         if inside and days is not None:
             # "23:00-08:00 Sun-Thu": the night belongs to the day it starts on; with no weekday

@@ -609,11 +609,8 @@ def _age_in_years(attributes: dict[str, Any]) -> float | None:
 
 def _under_one(attributes: dict[str, Any]) -> bool:
     """Whether a person's recorded age (in weeks, months or years) is under a year."""
-    for name, year in _AGE_IN_YEARS:
-        value = attributes.get(name)
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            return bool(value < year)
-    return False
+    years = _age_in_years(attributes)
+    return years is not None and years < 1
 
 
 def _power_said(state: dict[str, Any], k: Knowledge) -> tuple[str, str] | None:

@@ -68,7 +68,7 @@ from ._parse import (
     parse,
     quantity,
 )
-from ._resolve import Referent, holds_unlisted, resolve
+from ._resolve import ANIMATE, POINTING, Referent, holds_unlisted, resolve
 
 __all__ = ["OfflineReasoner"]
 
@@ -95,6 +95,7 @@ _OBJECTION = re.compile(
     r"|i'm still (?:watching|playing|using|reading)\b)"
 )
 _STANDING_ACTIONS = frozenset({"keep_value"})
+"""Requests that hold as standing wishes ("keep the lounge at 19"), not one-off commands."""
 # "the robot can go in and get it", "you may take it", "go ahead", "feel free": leave given
 _PERMISSION = re.compile(
     r"\b(?:the robot|robot|it)\s+(?:can|may|is allowed to)\s+"
@@ -117,12 +118,11 @@ _KEEPS = frozenset({"keep_on", "keep_off", "keep_open", "keep_closed"})
 _MODE_WORDS = frozenset({"mode", "preset", "profile", "setting"})
 """A value's last word that makes it a named mode ("eco mode", "the quiet setting")."""
 _WHOLE_HOME = frozenset({"house", "home", "flat", "apartment", "place", "whole house"})
+"""Words for the whole home ("keep the house quiet"): a wish about every room."""
 _ELSEWHERE = frozenset({"upstairs", "downstairs", "up", "down", "there", "up there", "down there"})
 """Places said from elsewhere ("no noise up there"): a quiet wish about another room."""
 _NEIGHBOURS = frozenset({"neighbour", "neighbours", "neighbor", "neighbors"})
 """Words for the people next door ("the neighbours' fence"), and a person's role so recorded."""
-"""Words for the whole home ("keep the house quiet"): a wish about every room."""
-"""Requests that hold as standing wishes ("keep the lounge at 19"), not one-off commands."""
 # "please nobody touch the TV till it's done", "leave my laptop alone": a standing wish that a
 # thing be left as it is, against whatever another command would change about it
 _HANDS_OFF = re.compile(
@@ -578,7 +578,7 @@ class OfflineReasoner(Reasoner):
                     ref = _the_one_attended(ref, attended)
                 if ref.status == "unresolved" and singular:
                     ref = self._playing(ref, role_spec.categories, w)
-                if ref.status == "unresolved" and np.text in _POINTING and role_spec.categories:
+                if ref.status == "unresolved" and np.text in POINTING and role_spec.categories:
                     # "water these", nothing named or pointed at: the one thing here the verb
                     # takes (several or none: asked)
                     ref = self._the_one_that_fits(ref, role_spec.categories, w, excluded + taken)
@@ -593,7 +593,7 @@ class OfflineReasoner(Reasoner):
                     ref = _not_where_it_already_is(ref, taken, w)
                 if ref.status == "ambiguous" and role_spec.categories == ("device",):
                     ref = _the_one_device(ref, w)
-                if ref.status == "ambiguous" and _ANIMATE.intersection(role_spec.categories):
+                if ref.status == "ambiguous" and ANIMATE.intersection(role_spec.categories):
                     # "let biscuit out", a dog called Biscuit and a packet of biscuits: a role
                     # only a person or an animal fills means the one living candidate
                     ref = _the_one_living(ref, role_spec.categories, w, self.knowledge)
@@ -2439,9 +2439,6 @@ def _narrowed_to(ref: Referent, left: list[str]) -> Referent:
     return ref
 
 
-_ANIMATE = frozenset(["animal", "person"])
-
-
 def _the_one_living(
     ref: Referent, categories: tuple[str, ...], w: WorldState, knowledge: Knowledge
 ) -> Referent:
@@ -2453,7 +2450,7 @@ def _the_one_living(
         kind = "person" if e is not None and e.kind == "person" else None
         if e is not None and kind is None and e.category:
             kind = knowledge.canonical(e.category) or e.category
-        if kind is not None and any(knowledge.is_a(kind, c) for c in categories if c in _ANIMATE):
+        if kind is not None and any(knowledge.is_a(kind, c) for c in categories if c in ANIMATE):
             left.append(i)
     return _narrowed_to(ref, left)
 
@@ -2577,8 +2574,6 @@ def _among_attended(
     return Referent("thing", things, status="ambiguous", filter=flt)
 
 
-_POINTING = frozenset(["this", "that", "these", "those", "them", "it"])
-"""Words that point at a thing rather than name it."""
 _TOO_BROAD_ROLES = frozenset(["object", "thing", "entity", "place", "room", "person"])
 """Role kinds so broad that one thing of them in view is no reason to take it as meant."""
 _PLAYERS = ("speaker", "tv", "radio")

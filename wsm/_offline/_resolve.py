@@ -107,7 +107,7 @@ def holds_unlisted(holder: Entity, category: str, world: WorldState, knowledge: 
     it and no recorded contents of another kind; or a holder filed under the thing's own kind
     (a pill dispenser is medicine)."""
     kind = holder.category or holder.id
-    if holder.kind in _ANIMATE or knowledge.is_a(category, "substance"):
+    if holder.kind in ANIMATE or knowledge.is_a(category, "substance"):
         return False
     if not knowledge.is_a(kind, category):
         if not knowledge.is_a(kind, "container") or knowledge.is_a(kind, "appliance"):
@@ -198,7 +198,7 @@ def resolve(
                 e
                 for a in antecedents
                 if (e := world.entity(a)) is not None
-                and e.kind not in _ANIMATE
+                and e.kind not in ANIMATE
                 and (filed := knowledge.classify(e.category or "") or e.category)
                 and (
                     knowledge.is_a(filed, "vehicle")
@@ -218,7 +218,7 @@ def resolve(
             if a != speaker
             and a not in excluded
             and (e := world.entity(a)) is not None
-            and e.kind in _ANIMATE
+            and e.kind in ANIMATE
         ]
         if animate:
             return Referent(np.text, [animate[0][0]], animate[0][1].category, status="found")
@@ -226,7 +226,7 @@ def resolve(
         others = [
             e.id
             for e in world.entities()
-            if e.kind in _ANIMATE and e.id not in (speaker, "robot", *excluded)
+            if e.kind in ANIMATE and e.id not in (speaker, "robot", *excluded)
         ]
         if len(others) == 1:
             return Referent(np.text, others, "person", status="found")
@@ -881,7 +881,7 @@ def _possessor(
     ("bring Nana her walker"), or a person called so ("Dad's mug")."""
     if np.possessor == "$speaker":
         return speaker
-    people = [e for e in world.entities() if e.kind in _ANIMATE]
+    people = [e for e in world.entities() if e.kind in ANIMATE]
     if np.possessor == "$them":
         named = [
             i for i in (*excluded, *antecedents) if i != speaker and any(e.id == i for e in people)
@@ -911,7 +911,7 @@ def _a_persons(np: NounPhrase, world: WorldState) -> bool:
     return not any(
         e.kind != "person" and word in (e.id.lower(), e.name.lower())
         for e in world.entities()
-        if e.kind in _ANIMATE
+        if e.kind in ANIMATE
     )
 
 
@@ -938,7 +938,7 @@ def _named_place(word: str | None, world: WorldState) -> str | None:
     found = [
         e.id
         for e in world.entities()
-        if e.kind not in _ANIMATE and said in (e.id.lower().replace("_", " "), e.name.lower())
+        if e.kind not in ANIMATE and said in (e.id.lower().replace("_", " "), e.name.lower())
     ]
     return found[0] if len(found) == 1 else None
 
@@ -949,7 +949,7 @@ def _unmarked_possessive(np: NounPhrase, world: WorldState) -> NounPhrase:
     word = np.modifiers[0]
     if len(word) < 4 or not word.isalpha():
         return np
-    people = [e for e in world.entities() if e.kind in _ANIMATE]
+    people = [e for e in world.entities() if e.kind in ANIMATE]
     for stem in (word[:-1], word):
         if any(stem in _person_names(e, world) for e in people):
             said = f"{stem}'s"
@@ -1023,7 +1023,7 @@ def _preferred(
 
 def _names_a_person(word: str, world: WorldState) -> bool:
     return any(
-        word in (e.id.lower(), e.name.lower()) for e in world.entities() if e.kind in _ANIMATE
+        word in (e.id.lower(), e.name.lower()) for e in world.entities() if e.kind in ANIMATE
     )
 
 
@@ -1199,7 +1199,8 @@ def _one_near(
     return Referent(np.text, ids, status=status, filter=flt)
 
 
-_DEICTIC = frozenset({"this", "that", "these", "those", "them", "it"})
+POINTING = frozenset({"this", "that", "these", "those", "them", "it"})
+"""Words that point at a thing rather than name it."""
 
 
 def _pointed_at(
@@ -1208,7 +1209,7 @@ def _pointed_at(
     """ "Give these a rinse under the tap", "pop that under the grill": where nothing is found
     at the place, the place is where to do it, and "these" what was just named, pointed at or
     held (else what was found there)."""
-    if there.status == "found" or np.text not in _DEICTIC:
+    if there.status == "found" or np.text not in POINTING:
         return there
     if not antecedents and not isinstance(world.value("robot", "holding"), str):
         return there
@@ -1235,7 +1236,7 @@ def _held_there(
         for r in world.relations(relation="located_in", obj=anchor.bound)
         if r.subject not in excluded
         and (e := world.entity(r.subject)) is not None
-        and e.kind not in (*_NON_REFERENTS, *_ANIMATE, "room")
+        and e.kind not in (*_NON_REFERENTS, *ANIMATE, "room")
     ]
     if inside:
         return Referent(np.text, inside, status="found", plural=len(inside) > 1)
@@ -1378,7 +1379,7 @@ def _named_with_place(
 
 _THIRD_PERSON = frozenset({"him", "her", "he", "she"})
 _FEMININE = frozenset({"her", "she"})
-_ANIMATE = frozenset({"person", "animal"})
+ANIMATE = frozenset({"person", "animal"})
 _THING_PRONOUNS = frozenset({"it", "them", "these", "those"})
 
 
@@ -1439,15 +1440,12 @@ def _pronoun(np: NounPhrase, world: WorldState, antecedents: list[str]) -> Refer
         antecedents = things or antecedents
     if antecedents:
         return Referent(np.text, [antecedents[0]], status="found")
-    if np.pronoun in _HELD_PRONOUNS or np.text in _HELD_PRONOUNS:
+    if np.pronoun in POINTING or np.text in POINTING:
         # "put that down", nothing named before: what the robot is known to be holding
         held = world.value("robot", "holding")
         if isinstance(held, str) and world.entity(held) is not None:
             return Referent(np.text, [held], status="found")
     return Referent(np.text, [], status="unresolved")
-
-
-_HELD_PRONOUNS = frozenset({"it", "that", "this", "these", "those", "them"})
 
 
 def _plurals(word: str) -> list[str]:
