@@ -218,6 +218,8 @@ class _Frame:
     index: int
     clause: Clause
     spec: ActionSpec
+    view: KnowledgeView = field(repr=False)
+    """The world the frame was bound in, with defaults, its facts memoised for this check."""
     speaker: str = "user"
     refs: dict[str, Referent] = field(default_factory=dict)
     _plural_labels: dict[tuple[int, Any, str], str] = field(default_factory=dict, repr=False)
@@ -227,8 +229,6 @@ class _Frame:
     ``setting_min``, ``setting_max`` (substituted like role fillers)."""
     siblings: tuple[str, ...] = ()
     """The other (not negated) actions of the same instruction."""
-    view: KnowledgeView | None = field(default=None, repr=False)
-    """The world the frame was bound in, with defaults, its facts memoised for this check."""
 
     def label(self, role: str, world: WorldState) -> str:
         ref = self.refs.get(role)
@@ -469,7 +469,7 @@ class OfflineReasoner(Reasoner):
     ) -> _Frame:
         spec = self.library.actions[clause.action]
         frame = _Frame(
-            index, clause, spec, speaker, view=KnowledgeView(w, self.knowledge, memo=True)
+            index, clause, spec, KnowledgeView(w, self.knowledge, memo=True), speaker=speaker
         )
         if clause.mode:  # "on the wool cycle": the programme asked for, as the device lists it
             words = [w for w in clause.mode.split() if w not in _MODE_FILLERS]
@@ -1512,7 +1512,7 @@ class OfflineReasoner(Reasoner):
             return app.negate
         if app.found is not None and (ref.status == "found" and bool(ref.ids)) != app.found:
             return app.negate
-        view = f.view or KnowledgeView(w, self.knowledge)
+        view = f.view
         noun_mode = bool(app.attributes.get("$noun"))
         attributes = {k: v for k, v in app.attributes.items() if k != "$noun"}
         categories: list[str] = []
@@ -2015,7 +2015,7 @@ class OfflineReasoner(Reasoner):
             verb = set(f.clause.verb.split())  # "turn the heating up to 23", "lower it to 18"
             if verb & _UP_WORDS or verb & _DOWN_WORDS:
                 return "warm" if verb & _UP_WORDS else "cool"
-            seen = (f.view or KnowledgeView(w, self.knowledge)).fact(e.entity, e.attribute)
+            seen = f.view.fact(e.entity, e.attribute)
             now = seen.value if seen is not None and not seen.absent else None
             if isinstance(now, int | float) and isinstance(e.value, int | float):
                 return "warm" if e.value > now else "cool" if e.value < now else None
