@@ -694,38 +694,38 @@ class OfflineReasoner(Reasoner):
     def _climate_of(self, place: str, w: WorldState) -> str | None:
         """A room given a setting ("keep the lounge at 19 or above"): the one device in it whose
         usual setting is the temperature, since a room is held at a temperature by its heating."""
-        room = w.entity(place)
-        if room is None or not (
-            room.kind == "room" or self.knowledge.is_a(room.category or room.id, "room")
-        ):
-            return None
+        inside = self._in_room(place, w)
         found = [
-            r.subject
-            for r in w.relations(relation="located_in")
-            if r.object == place
-            and (e := w.entity(r.subject)) is not None
-            and e.kind == "device"
+            e.id
+            for e in inside or ()
+            if e.kind == "device"
             and (usual := self.knowledge.default(e.category or e.id, "setting")) is not None
             and usual[0] == "temperature"
         ]
         return found[0] if len(found) == 1 else None
 
-    def _device_in_room(self, place: str, categories: tuple[str, ...], w: WorldState) -> str | None:
-        """A room named for a role that takes devices ("play some music in the lounge"): the
-        one device of the role's kinds in it; none or several: ``None`` (the room stays)."""
+    def _in_room(self, place: str, w: WorldState) -> list[Entity] | None:
+        """What is recorded directly in ``place`` when it is a room; ``None`` when it is not."""
         room = w.entity(place)
         if room is None or not (
             room.kind == "room" or self.knowledge.is_a(room.category or room.id, "room")
         ):
             return None
+        return [
+            e
+            for r in w.relations(relation="located_in")
+            if r.object == place and (e := w.entity(r.subject)) is not None
+        ]
+
+    def _device_in_room(self, place: str, categories: tuple[str, ...], w: WorldState) -> str | None:
+        """A room named for a role that takes devices ("play some music in the lounge"): the
+        one device of the role's kinds in it; none or several: ``None`` (the room stays)."""
         if not all(self.knowledge.is_a(c, "device") for c in categories):
             return None
         found = [
-            r.subject
-            for r in w.relations(relation="located_in")
-            if r.object == place
-            and (e := w.entity(r.subject)) is not None
-            and any(
+            e.id
+            for e in self._in_room(place, w) or ()
+            if any(
                 self.knowledge.is_a(self.knowledge.classify(e.category or e.id) or "", c)
                 or self.knowledge.is_a(e.category or e.id, c)
                 for c in categories
